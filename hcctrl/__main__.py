@@ -1,0 +1,5 @@
+"""Allow ``python -m hcctrl``."""
+
+from hcctrl.cli import main
+
+raise SystemExit(main())

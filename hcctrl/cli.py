@@ -1,0 +1,72 @@
+"""Command-line interface: ``hcctrl <command> [--config FILE] [--set section.key=value] ...``.
+
+Each command lives in its own module under :mod:`hcctrl.commands` and provides ``HELP``,
+``EXAMPLE``, ``add_arguments(parser)`` and ``run(args, config) -> int``. Invalid input of any
+kind ends as one line on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Sequence
+
+from hcctrl.config import load_config
+from hcctrl.errors import ConfigError
+
+# Command name -> module; the order is the order of `hcctrl --help`.
+COMMANDS: dict[str, str] = {
+    "config": "hcctrl.commands.config",
+}
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """A malformed command line (unknown command or option, missing argument)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports errors as one line and exit status 2."""
+
+    def error(self, message: str) -> None:
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``hcctrl`` argument parser with every registered command."""
+    parser = _Parser(prog="hcctrl", description=__doc__.splitlines()[0],
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name, module_name in COMMANDS.items():
+        module = importlib.import_module(module_name)
+        p = sub.add_parser(name, help=module.HELP, description=module.HELP,
+                           epilog="example:\n  " + module.EXAMPLE,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        p.add_argument("--config", metavar="FILE",
+                       help="TOML file overriding the embedded thesis baseline")
+        p.add_argument("--set", dest="overrides", action="append", default=[],
+                       metavar="SECTION.KEY=VALUE", help="override one config value (repeatable)")
+        module.add_arguments(p)
+        p.set_defaults(_module=module)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = build_parser().parse_args(argv)
+        config = load_config(args.config, args.overrides)
+        return int(args._module.run(args, config) or 0)
+    except ConfigError as exc:
+        print(f"hcctrl: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except UsageError as exc:
+        print(f"error: {exc} (see --help)", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("hcctrl: interrupted", file=sys.stderr)
+        return 130

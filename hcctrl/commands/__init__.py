@@ -1,0 +1,1 @@
+"""One module per ``hcctrl`` command (the composition layer: may import analysis and sim)."""

@@ -1,0 +1,588 @@
+"""Configuration: the schema, the embedded thesis baseline, TOML loading and validation.
+
+One TOML file describes one system and one run. The embedded baseline
+(``hcctrl/baseline.toml``, DESIGN.md's thesis parameter set) supplies every value; a user file
+overrides any subset and ``--set section.key=value`` overrides single values. Everything is
+validated here, once, into frozen dataclasses. Invalid input raises :class:`ConfigError`
+naming the field, the value and what is allowed.
+
+The schema *is* the dataclasses below: each field carries its unit, its meaning and its
+allowed range in ``metadata``; :func:`schema` exposes them for validation and for the README's
+generated config reference. Values keep the unit named in their key (``pressure_bar``);
+SI conversions are properties on the section, so they happen in exactly one place.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+import tomllib
+import typing
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from hcctrl.errors import ConfigError
+
+BAR = 1.0e5  # Pa per bar
+KP_6DB = "6dB"  # controller.kp keyword: the 6 dB gain of (6.37)
+
+
+def key(
+    unit: str,
+    doc: str,
+    *,
+    gt: float | None = None,
+    ge: float | None = None,
+    lt: float | None = None,
+    le: float | None = None,
+    choices: tuple[str, ...] | None = None,
+    optional: bool = False,
+) -> Any:
+    """Declare a config key: its unit, meaning and allowed range (a dataclass field)."""
+    meta = dict(unit=unit, doc=doc, gt=gt, ge=ge, lt=lt, le=le, choices=choices, optional=optional)
+    if optional:
+        return field(default=None, metadata=meta)
+    return field(metadata=meta)
+
+
+# --------------------------------------------------------------------------------------------
+# Sections
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, kw_only=True)
+class SeaConfig:
+    """Sea state (thesis chapter 2)."""
+
+    kind: str = key("", "regular waves (2.1) or a long-crested irregular sea (2.9-2.11)",
+                    choices=("regular", "irregular"))
+    spectrum: str = key("", "wave spectrum for irregular seas: mpm = Modified Pierson-Moskowitz "
+                        "/ ISSC (2.6-2.7) in hs_m, t1_s; pm = Pierson-Moskowitz in hs_m, tp_s; "
+                        "jonswap = DNV-RP-C205 in hs_m, tp_s, gamma; torsethaugen = double peak "
+                        "in hs_m, tp_s", choices=("mpm", "pm", "jonswap", "torsethaugen"))
+    hs_m: float = key("m", "significant wave height H_1/3", gt=0.0, le=30.0)
+    t1_s: float = key("s", "mean wave period T1 = 2 pi m0/m1 (2.4), used by mpm", gt=0.0, le=40.0)
+    tp_s: float | None = key("s", "peak period T_p, required by pm, jonswap and torsethaugen",
+                             gt=0.0, le=40.0, optional=True)
+    gamma: float | None = key("", "JONSWAP peak enhancement; absent = the DNV-RP-C205 rule",
+                              ge=1.0, le=10.0, optional=True)
+    period_s: float = key("s", "regular-wave period", gt=0.0, le=40.0)
+    amplitude_m: float = key("m", "regular-wave amplitude", gt=0.0, le=20.0)
+    heading_deg: float = key("deg", "wave propagation direction relative to the bow "
+                             "(x axis), 180 = head seas", ge=-360.0, le=360.0)
+    components: int = key("", "number of wave components N in (2.9)", ge=1, le=100000)
+    seed: int = key("", "seed of the random phases and bin frequencies", ge=0)
+    omega_min_rad_s: float = key("rad/s", "lower end of the realisation frequency range", gt=0.0)
+    omega_max_rad_s: float = key("rad/s", "upper end of the realisation frequency range", gt=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class VesselConfig:
+    """Vessel motion (thesis chapter 3)."""
+
+    motion: str = key("", "rao: sea state through the vessel RAO; prescribed: regular heave of "
+                      "heave_amplitude_m at sea.period_s; file: replay a measured motion log",
+                      choices=("rao", "prescribed", "file"))
+    rao: str = key("", "closed-form, or a path to an RAO table (CSV or WAMIT .4)")
+    heave_amplitude_m: float = key("m", "prescribed regular heave amplitude", ge=0.0, le=20.0)
+    file: str | None = key("", "motion log to replay (CSV: time_s, heave_m [, roll_rad, "
+                           "pitch_rad]), required by motion = file", optional=True)
+    length_m: float = key("m", "length between perpendiculars of the closed-form RAO vessel",
+                          gt=0.0, le=500.0)
+    beam_m: float = key("m", "beam of the closed-form RAO vessel", gt=0.0, le=100.0)
+    draft_m: float = key("m", "draft of the closed-form RAO vessel", gt=0.0, le=40.0)
+    block_coefficient: float = key("", "block coefficient C_b of the closed-form RAO vessel",
+                                   gt=0.0, le=1.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class CraneTipConfig:
+    """Crane tip position in the vessel frame (x forward, y to port)."""
+
+    x_m: float = key("m", "crane tip x, forward of the motion reference point", ge=-500.0, le=500.0)
+    y_m: float = key("m", "crane tip y, to port of the motion reference point", ge=-100.0, le=100.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class LoadConfig:
+    """Submerged load (6.4-6.5, table 6.2)."""
+
+    mass_kg: float = key("kg", "load mass M_lo", gt=0.0)
+    volume_m3: float = key("m3", "displaced volume V_disp", ge=0.0)
+    water_density_kg_m3: float = key("kg/m3", "sea water density rho", gt=900.0, lt=1100.0)
+    drag_coefficient: float = key("", "drag coefficient C_d in (6.5)", ge=0.0, le=10.0)
+    projected_area_m2: float = key("m2", "projected area A_p in (6.5)", ge=0.0)
+    added_mass_kg: float = key("kg", "hydrodynamic added mass A_lo", ge=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class CableConfig:
+    """Lifting wire (6.2-6.3)."""
+
+    length_m: float = key("m", "unstretched cable length L at the start of the run", gt=0.0,
+                          le=10000.0)
+    ea_N: float = key("N", "axial stiffness E*A0", gt=0.0)
+    mass_per_length_kg_m: float = key("kg/m", "cable mass per length (0 ignores cable mass, as "
+                                      "the thesis does for resonance)", ge=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class WinchConfig:
+    """Winch (cable payout)."""
+
+    speed_m_s: float = key("m/s", "payout speed, positive lowers the load", ge=-5.0, le=5.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class SupplyConfig:
+    """Hydraulic supply (section 6.9) and oil."""
+
+    pressure_bar: float = key("bar", "supply pressure p_s (reference of the swashplate loop)",
+                              gt=0.0, le=1000.0)
+    tank_pressure_bar: float = key("bar", "return (tank) gauge pressure", ge=0.0, le=50.0)
+    oil_bulk_modulus_Pa: float = key("Pa", "oil bulk modulus beta", gt=0.0)
+    oil_density_kg_m3: float = key("kg/m3", "oil density", gt=0.0, le=2000.0)
+    loss_time_s: float | None = key("s", "time of a loss-of-supply-pressure event; absent = none",
+                                    ge=0.0, optional=True)
+
+    @property
+    def pressure_Pa(self) -> float:
+        """Supply pressure p_s [Pa]."""
+        return self.pressure_bar * BAR
+
+    @property
+    def tank_pressure_Pa(self) -> float:
+        """Tank gauge pressure [Pa]."""
+        return self.tank_pressure_bar * BAR
+
+
+@dataclass(frozen=True, kw_only=True)
+class ActiveConfig:
+    """Active (servo-valve controlled) cylinder and its dimensioning requirements (6.17-6.24)."""
+
+    enabled: bool = key("", "active cylinder present")
+    max_force_N: float = key("N", "design force F_max in (6.17)", gt=0.0)
+    efficiency: float = key("", "mechanical-hydraulic efficiency eta_mh in (6.17)", gt=0.0, le=1.0)
+    load_pressure_ratio: float = key("", "design load pressure p_L / p_s (2/3 for maximum "
+                                     "valve power, (6.20))", gt=0.0, lt=1.0)
+    stroke_m: float = key("m", "total piston stroke (x_p in +-stroke/2)", gt=0.0, le=50.0)
+    dead_volume_m3: float = key("m3", "oil volume per chamber at the stroke end", gt=0.0)
+    moving_mass_kg: float = key("kg", "sheave and pistons m_t", gt=0.0)
+    damping_ratio: float = key("", "hydraulic damping ratio zeta_h, sets B by (6.8)", gt=0.0,
+                               le=2.0)
+    piston_speed_max_m_s: float = key("m/s", "required piston speed v_p,max in (6.21)", gt=0.0,
+                                      le=20.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ValveConfig:
+    """Four-way servo valve (6.18, 6.22-6.24) and cylinder leakage (6.25-6.26)."""
+
+    spool_max_m: float = key("m", "maximum spool displacement x_v,max", gt=0.0, le=0.1)
+    discharge_coefficient: float = key("", "orifice discharge coefficient C_d", gt=0.0, le=1.0)
+    internal_leakage_m3_s_Pa: float = key("m3/(s Pa)", "internal leakage C_im", ge=0.0)
+    external_leakage_m3_s_Pa: float = key("m3/(s Pa)", "external leakage C_em", ge=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class PassiveConfig:
+    """Passive pneumatic cylinder (6.14-6.16)."""
+
+    enabled: bool = key("", "passive cylinder present")
+    area_piston_side_m2: float = key("m2", "gas-side piston area A_P1", gt=0.0)
+    area_rod_side_m2: float = key("m2", "rod-side annulus area A_P2", ge=0.0)
+    gas_volume_m3: float = key("m3", "gas volume at mid-stroke; its pressure is set to balance "
+                               "the static load", gt=0.0)
+    rod_side_volume_m3: float = key("m3", "rod-side air volume at mid-stroke", gt=0.0)
+    rod_side_pressure_bar: float = key("bar", "rod-side absolute air pressure at mid-stroke",
+                                       gt=0.0)
+    polytropic_index: float = key("", "polytropic exponent kappa", ge=1.0, le=1.67)
+    air_bulk_modulus_Pa: float = key("Pa", "beta of air for the damping coefficient (6.8)", gt=0.0)
+
+    @property
+    def rod_side_pressure_Pa(self) -> float:
+        """Rod-side absolute pressure [Pa]."""
+        return self.rod_side_pressure_bar * BAR
+
+
+@dataclass(frozen=True, kw_only=True)
+class FrictionConfig:
+    """Cylinder Coulomb friction (section 6.3)."""
+
+    coulomb_N: float = key("N", "total Coulomb friction force F_cou", ge=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class BalanceValveConfig:
+    """Counterbalance valve on the load-holding chamber (section 6.8.2)."""
+
+    enabled: bool = key("", "balance valve fitted")
+    crack_ratio: float = key("", "crack pressure as a multiple of the static load pressure "
+                             "(1.3 Kjolle, 5 Brautaset)", gt=1.0, le=10.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ControllerConfig:
+    """Compensator control laws (sections 6.5.2 and 6.7)."""
+
+    kp: float | str = key("m/m", "proportional gain K_p in x_v = K_p (x_d - x_p), or \"6dB\" for "
+                          "(6.37)", gt=0.0, choices=(KP_6DB,))
+    tension_integral_gain: float = key("m/(N s)", "integral cable-tension feedback on x_d", ge=0.0)
+    tension_proportional_gain: float = key("m/N", "proportional cable-tension feedback on x_d",
+                                           ge=0.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class SimConfig:
+    """Nonlinear verification run."""
+
+    duration_s: float = key("s", "simulated time", gt=0.0, le=86400.0)
+    dt_s: float = key("s", "fixed integration step", gt=0.0, le=0.05)
+    ramp_s: float = key("s", "ramp-in time of the wave motion", ge=0.0)
+    transient_s: float = key("s", "start of the analysis window (after the ramp-in transient)",
+                             ge=0.0)
+    output_rate_hz: float = key("Hz", "rate of the stored time series", gt=0.0, le=1000.0)
+    integrator: str = key("", "fixed: fast fixed-step path; reference: solve_ivp at tight "
+                          "tolerance", choices=("fixed", "reference"))
+
+
+SECTIONS: dict[str, type] = {
+    "sea": SeaConfig,
+    "vessel": VesselConfig,
+    "crane_tip": CraneTipConfig,
+    "load": LoadConfig,
+    "cable": CableConfig,
+    "winch": WinchConfig,
+    "supply": SupplyConfig,
+    "active": ActiveConfig,
+    "valve": ValveConfig,
+    "passive": PassiveConfig,
+    "friction": FrictionConfig,
+    "balance_valve": BalanceValveConfig,
+    "controller": ControllerConfig,
+    "sim": SimConfig,
+}
+
+
+@dataclass(frozen=True, kw_only=True)
+class Config:
+    """A validated configuration: one system and one run."""
+
+    sea: SeaConfig
+    vessel: VesselConfig
+    crane_tip: CraneTipConfig
+    load: LoadConfig
+    cable: CableConfig
+    winch: WinchConfig
+    supply: SupplyConfig
+    active: ActiveConfig
+    valve: ValveConfig
+    passive: PassiveConfig
+    friction: FrictionConfig
+    balance_valve: BalanceValveConfig
+    controller: ControllerConfig
+    sim: SimConfig
+    source: str = field(default="<embedded baseline>", compare=False)
+
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        """Nested plain dict ``{section: {key: value}}``; absent optional keys are omitted."""
+        out: dict[str, dict[str, Any]] = {}
+        for name in SECTIONS:
+            sec = getattr(self, name)
+            out[name] = {f.name: getattr(sec, f.name) for f in dataclasses.fields(sec)
+                         if getattr(sec, f.name) is not None}
+        return out
+
+    def replace(self, **overrides: Any) -> "Config":
+        """A new validated config with dotted overrides, e.g. ``replace(**{"cable.length_m": 100})``.
+
+        Raises
+        ------
+        ConfigError
+            If an override is invalid.
+        """
+        data = self.to_dict()
+        for dotted, value in overrides.items():
+            section, name = _split_dotted(dotted)
+            data.setdefault(section, {})[name] = value
+        return _build(data, self.source)
+
+
+# --------------------------------------------------------------------------------------------
+# Schema access
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, kw_only=True)
+class KeySpec:
+    """One config key as the schema declares it."""
+
+    section: str
+    name: str
+    type: str  # "float", "int", "bool", "str", or "float|str"
+    unit: str
+    doc: str
+    optional: bool
+    gt: float | None
+    ge: float | None
+    lt: float | None
+    le: float | None
+    choices: tuple[str, ...] | None
+
+    @property
+    def dotted(self) -> str:
+        return f"{self.section}.{self.name}"
+
+    def allowed(self) -> str:
+        """What this key accepts, in words."""
+        parts = []
+        if self.type in ("float", "int", "float|str"):
+            kind = "an integer" if self.type == "int" else "a finite number"
+            bounds = []
+            for op, val in (("> ", self.gt), (">= ", self.ge), ("< ", self.lt), ("<= ", self.le)):
+                if val is not None:
+                    bounds.append(f"{op}{_fmt(val)}")
+            parts.append(kind + (" " + " and ".join(bounds) if bounds else ""))
+            if self.unit:
+                parts[-1] += f" [{self.unit}]"
+        if self.choices:
+            parts.append("one of " + ", ".join(f'"{c}"' for c in self.choices))
+        if self.type == "bool":
+            parts.append("true or false")
+        if self.type == "str" and not self.choices:
+            parts.append("a string")
+        return "expected " + " or ".join(parts)
+
+
+def _fmt(v: float) -> str:
+    return f"{v:g}"
+
+
+def _type_name(annotation: Any) -> str:
+    args = set(typing.get_args(annotation)) - {type(None)} or {annotation}
+    if args == {float, str}:
+        return "float|str"
+    (only,) = args
+    return {float: "float", int: "int", bool: "bool", str: "str"}[only]
+
+
+def schema() -> list[KeySpec]:
+    """Every config key with its type, unit, meaning and allowed range, in file order."""
+    specs = []
+    for section, cls in SECTIONS.items():
+        hints = typing.get_type_hints(cls)
+        for f in dataclasses.fields(cls):
+            m = f.metadata
+            specs.append(KeySpec(section=section, name=f.name, type=_type_name(hints[f.name]),
+                                 unit=m["unit"], doc=m["doc"], optional=m["optional"],
+                                 gt=m["gt"], ge=m["ge"], lt=m["lt"], le=m["le"],
+                                 choices=m["choices"]))
+    return specs
+
+
+_SPECS: dict[str, dict[str, KeySpec]] = {}
+for _spec in schema():
+    _SPECS.setdefault(_spec.section, {})[_spec.name] = _spec
+
+
+# --------------------------------------------------------------------------------------------
+# Loading
+# --------------------------------------------------------------------------------------------
+
+
+def baseline_text() -> str:
+    """The embedded thesis-baseline config as TOML text."""
+    return resources.files("hcctrl").joinpath("baseline.toml").read_text(encoding="utf-8")
+
+
+def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -> Config:
+    """Load and validate a configuration.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A user TOML file; it overrides any subset of the embedded baseline. Relative file paths
+        inside it (``vessel.file``, ``vessel.rao``) are taken relative to its folder.
+    overrides : iterable of str
+        ``"section.key=value"`` strings (the CLI's ``--set``), applied last. The value is read
+        as a TOML value when it parses as one (``3``, ``true``, ``"x"``), else as a bare string.
+
+    Returns
+    -------
+    Config
+
+    Raises
+    ------
+    ConfigError
+        Unknown section or key, wrong type, NaN/inf, value out of range, inconsistent
+        combination, or an unreadable file.
+    """
+    data = tomllib.loads(baseline_text())
+    source = "<embedded baseline>"
+    base_dir: Path | None = None
+    if path is not None:
+        p = Path(path)
+        try:
+            text = p.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ConfigError("--config", str(path), f"expected a readable TOML file ({exc.strerror})")
+        try:
+            user = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise ConfigError("--config", str(path), f"expected valid TOML ({exc})")
+        source = str(p)
+        base_dir = p.resolve().parent
+        _merge(data, user, base_dir)
+    for item in overrides:
+        section, name, value = _parse_override(item)
+        _merge(data, {section: {name: value}}, Path.cwd())
+    return _build(data, source)
+
+
+def _split_dotted(dotted: str) -> tuple[str, str]:
+    if dotted.count(".") != 1:
+        raise ConfigError("--set", dotted, "expected section.key=value, e.g. cable.length_m=100")
+    section, name = dotted.split(".")
+    return section, name
+
+
+def _parse_override(item: str) -> tuple[str, str, Any]:
+    if "=" not in item:
+        raise ConfigError("--set", item, "expected section.key=value, e.g. cable.length_m=100")
+    dotted, raw = item.split("=", 1)
+    section, name = _split_dotted(dotted.strip())
+    raw = raw.strip()
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    if isinstance(value, str) and value.lower() in ("nan", "+nan", "-nan", "inf", "+inf", "-inf"):
+        value = float(value)
+    return section, name, value
+
+
+_PATH_KEYS = {("vessel", "file"), ("vessel", "rao")}
+
+
+def _merge(data: dict, user: Mapping, base_dir: Path) -> None:
+    for section, table in user.items():
+        if section not in SECTIONS:
+            raise ConfigError(section, "<section>", "unknown section" + _suggest(section, SECTIONS))
+        if not isinstance(table, Mapping):
+            raise ConfigError(section, table, "expected a table [" + section + "]")
+        for name, value in table.items():
+            if name not in _SPECS[section]:
+                raise ConfigError(f"{section}.{name}", value,
+                                  "unknown key" + _suggest(name, _SPECS[section]))
+            if (section, name) in _PATH_KEYS and isinstance(value, str) and value != "closed-form":
+                value = str((base_dir / value)) if not Path(value).is_absolute() else value
+            data.setdefault(section, {})[name] = value
+
+
+def _suggest(name: str, valid: Iterable[str]) -> str:
+    valid = list(valid)
+    close = difflib.get_close_matches(name, valid, n=1)
+    if close:
+        return f"; did you mean {close[0]!r}?"
+    return "; valid: " + ", ".join(valid)
+
+
+def _check_value(spec: KeySpec, value: Any) -> Any:
+    field_name = spec.dotted
+    if spec.type == "bool":
+        if not isinstance(value, bool):
+            raise ConfigError(field_name, value, spec.allowed())
+        return value
+    if spec.type == "str":
+        if not isinstance(value, str):
+            raise ConfigError(field_name, value, spec.allowed())
+        if spec.choices and value not in spec.choices:
+            raise ConfigError(field_name, value, spec.allowed() + _suggest(value, spec.choices))
+        return value
+    if isinstance(value, str):
+        if spec.type == "float|str" and spec.choices and value in spec.choices:
+            return value
+        raise ConfigError(field_name, value, spec.allowed())
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(field_name, value, spec.allowed())
+    if spec.type == "int":
+        if not isinstance(value, int):
+            raise ConfigError(field_name, value, spec.allowed())
+    else:
+        value = float(value)
+        if not math.isfinite(value):
+            raise ConfigError(field_name, value, spec.allowed())
+    ok = ((spec.gt is None or value > spec.gt) and (spec.ge is None or value >= spec.ge)
+          and (spec.lt is None or value < spec.lt) and (spec.le is None or value <= spec.le))
+    if not ok:
+        raise ConfigError(field_name, value, spec.allowed())
+    return value
+
+
+def _build(data: Mapping, source: str) -> Config:
+    sections = {}
+    for section, cls in SECTIONS.items():
+        table = data.get(section, {})
+        values = {}
+        for name, spec in _SPECS[section].items():
+            if name not in table:
+                if spec.optional:
+                    continue
+                raise ConfigError(spec.dotted, "<missing>", spec.allowed())
+            values[name] = _check_value(spec, table[name])
+        sections[section] = cls(**values)
+    config = Config(**sections, source=source)
+    _check_consistency(config)
+    return config
+
+
+def _check_consistency(c: Config) -> None:
+    """Rules that involve more than one key."""
+    if c.sea.kind == "irregular" and c.sea.spectrum in ("pm", "jonswap", "torsethaugen") \
+            and c.sea.tp_s is None:
+        raise ConfigError("sea.tp_s", "<missing>",
+                          f'required when sea.spectrum = "{c.sea.spectrum}": a peak period > 0 [s]')
+    if c.sea.omega_min_rad_s >= c.sea.omega_max_rad_s:
+        raise ConfigError("sea.omega_max_rad_s", c.sea.omega_max_rad_s,
+                          f"expected > sea.omega_min_rad_s = {c.sea.omega_min_rad_s:g} [rad/s]")
+    if c.vessel.motion == "file":
+        if c.vessel.file is None:
+            raise ConfigError("vessel.file", "<missing>",
+                              'required when vessel.motion = "file": a readable CSV motion log')
+        _check_readable("vessel.file", c.vessel.file)
+    if c.vessel.rao != "closed-form" and c.vessel.motion == "rao":
+        _check_readable("vessel.rao", c.vessel.rao)
+    if not (c.active.enabled or c.passive.enabled):
+        raise ConfigError("active.enabled", False,
+                          "at least one of active.enabled and passive.enabled must be true "
+                          "(nothing would carry the load)")
+    if c.balance_valve.enabled and not c.active.enabled:
+        raise ConfigError("balance_valve.enabled", True,
+                          "requires active.enabled = true (the valve sits on the active cylinder)")
+    if c.supply.loss_time_s is not None and c.supply.loss_time_s >= c.sim.duration_s:
+        raise ConfigError("supply.loss_time_s", c.supply.loss_time_s,
+                          f"expected < sim.duration_s = {c.sim.duration_s:g} [s]")
+    if c.sim.transient_s >= c.sim.duration_s:
+        raise ConfigError("sim.transient_s", c.sim.transient_s,
+                          f"expected < sim.duration_s = {c.sim.duration_s:g} [s]")
+    if c.sim.ramp_s > c.sim.transient_s:
+        raise ConfigError("sim.ramp_s", c.sim.ramp_s,
+                          f"expected <= sim.transient_s = {c.sim.transient_s:g} [s] (the analysis "
+                          "window starts after the ramp-in)")
+    if c.sim.dt_s > 1.0 / c.sim.output_rate_hz:
+        raise ConfigError("sim.dt_s", c.sim.dt_s,
+                          f"expected <= 1/sim.output_rate_hz = {1.0 / c.sim.output_rate_hz:g} [s]")
+
+
+def _check_readable(field_name: str, path: str) -> None:
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(field_name, path, "expected a readable file (not found)")
+    try:
+        with p.open("rb") as fh:
+            fh.read(1)
+    except OSError as exc:
+        raise ConfigError(field_name, path, f"expected a readable file ({exc.strerror})")
