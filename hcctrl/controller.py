@@ -1,0 +1,47 @@
+"""Controller gains of the compensator laws (sections 6.5.2 and 6.7).
+
+P position control x_v = K_p (x_d - x_p) toward x_d = -z_tip/2 (6.1), plus cable-tension
+feedback on the reference: x_d += K_I * integral(F_c - F_c0) dt + K_P * (F_c - F_c0).
+The config may say ``kp = "6dB"``; the number behind it, (6.37), comes from the linear
+analysis, so the composition layer resolves it and hands the plant plain numbers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from hcctrl.config import KP_6DB, Config
+
+
+@dataclass(frozen=True)
+class ControllerGains:
+    """Numeric gains of the compensator controller.
+
+    Attributes
+    ----------
+    kp : float
+        Position gain K_p [m of spool per m of piston error].
+    tension_integral_gain : float
+        K_I [m/(N s)]: reference shift per time-integrated cable-force deviation.
+    tension_proportional_gain : float
+        K_P [m/N]: reference shift per cable-force deviation.
+    """
+
+    kp: float
+    tension_integral_gain: float = 0.0
+    tension_proportional_gain: float = 0.0
+
+
+def resolve_gains(config: Config, kp_6db: float) -> ControllerGains:
+    """The config's controller gains as numbers.
+
+    Parameters
+    ----------
+    config : Config
+    kp_6db : float
+        The 6 dB gain of (6.37) for this system, used when ``controller.kp = "6dB"``.
+    """
+    c = config.controller
+    kp = kp_6db if c.kp == KP_6DB else float(c.kp)
+    return ControllerGains(kp=kp, tension_integral_gain=c.tension_integral_gain,
+                           tension_proportional_gain=c.tension_proportional_gain)
