@@ -1,0 +1,52 @@
+"""The CLI: bad input is one line on stderr, exit status 2, no traceback."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tomllib
+
+import pytest
+
+from hcctrl.cli import main
+
+
+def test_config_prints_the_resolved_toml(capsys):
+    assert main(["config", "--set", "cable.length_m=100"]) == 0
+    text = capsys.readouterr().out
+    assert tomllib.loads(text)["cable"]["length_m"] == 100.0
+
+
+def test_config_json(capsys):
+    assert main(["config", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["load"]["mass_kg"] == 1.0e5 and data["controller"]["kp"] == "6dB"
+
+
+def test_printed_config_is_a_valid_config_file(tmp_path, capsys):
+    main(["config", "--set", "sea.kind=regular"])
+    f = tmp_path / "mine.toml"
+    f.write_text(capsys.readouterr().out)
+    assert main(["config", "--config", str(f), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["sea"]["kind"] == "regular"
+
+
+@pytest.mark.parametrize("argv", [
+    ["config", "--set", "load.mass_kg=-5"],
+    ["config", "--set", "cable.lenght_m=5"],
+    ["config", "--config", "/nonexistent/x.toml"],
+    ["nosuchcommand"],
+    ["config", "--bogus"],
+])
+def test_bad_input_exits_2_with_one_line(argv, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+def test_subprocess_error_has_no_traceback():
+    proc = subprocess.run([sys.executable, "-m", "hcctrl", "config", "--set", "sea.hs_m=nan"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "sea.hs_m" in proc.stderr and "Traceback" not in proc.stderr
