@@ -1,0 +1,119 @@
+"""Render a :class:`~hcctrl.report.document.Document` as a PDF for print.
+
+reportlab's platypus lays out flowing text, tables and figures over pages; the DejaVu Sans
+font that matplotlib ships is embedded so that the thesis's Greek symbols (ω, ζ, β) print.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from xml.sax.saxutils import escape
+
+import matplotlib
+from reportlab.lib import colors
+from reportlab.lib.pagesizes import A4
+from reportlab.lib.styles import ParagraphStyle, getSampleStyleSheet
+from reportlab.lib.units import mm
+from reportlab.lib.utils import ImageReader
+from reportlab.pdfbase import pdfmetrics
+from reportlab.pdfbase.ttfonts import TTFont
+from reportlab.platypus import (Image, KeepTogether, PageBreak, Paragraph as RLParagraph,
+                                SimpleDocTemplate, Spacer, Table as RLTable, TableStyle)
+
+from hcctrl.report.document import (NEGATIVE_VERDICTS, POSITIVE_VERDICTS, Document, Figure,
+                                    Paragraph, Table)
+
+_FONT = "DejaVuSans"
+_FONT_BOLD = "DejaVuSans-Bold"
+
+
+def _register_fonts() -> None:
+    if _FONT in pdfmetrics.getRegisteredFontNames():
+        return
+    ttf = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
+    pdfmetrics.registerFont(TTFont(_FONT, str(ttf / "DejaVuSans.ttf")))
+    pdfmetrics.registerFont(TTFont(_FONT_BOLD, str(ttf / "DejaVuSans-Bold.ttf")))
+    pdfmetrics.registerFontFamily(_FONT, normal=_FONT, bold=_FONT_BOLD, italic=_FONT,
+                                  boldItalic=_FONT_BOLD)
+
+
+def _styles() -> dict[str, ParagraphStyle]:
+    base = getSampleStyleSheet()
+    body = ParagraphStyle("body", parent=base["BodyText"], fontName=_FONT, fontSize=9.5,
+                          leading=12.5)
+    return {
+        "title": ParagraphStyle("title", parent=base["Title"], fontName=_FONT_BOLD),
+        "subtitle": ParagraphStyle("subtitle", parent=body, textColor=colors.grey),
+        "h2": ParagraphStyle("h2", parent=base["Heading2"], fontName=_FONT_BOLD,
+                             textColor=colors.HexColor("#25507a")),
+        "body": body,
+        "cell": ParagraphStyle("cell", parent=body, fontSize=8, leading=10),
+        "cellhead": ParagraphStyle("cellhead", parent=body, fontSize=8, leading=10,
+                                   fontName=_FONT_BOLD),
+        "caption": ParagraphStyle("caption", parent=body, fontSize=8.5,
+                                  textColor=colors.HexColor("#444444")),
+    }
+
+
+def _table(t: Table, st: dict[str, ParagraphStyle], width: float) -> list:
+    data = [[RLParagraph(escape(h), st["cellhead"]) for h in t.header]]
+    data += [[RLParagraph(escape(c), st["cell"]) for c in row] for row in t.rows]
+    table = RLTable(data, repeatRows=1, colWidths=[width / len(t.header)] * len(t.header))
+    style = [("GRID", (0, 0), (-1, -1), 0.4, colors.HexColor("#bbbbbb")),
+             ("BACKGROUND", (0, 0), (-1, 0), colors.HexColor("#e8eef5")),
+             ("VALIGN", (0, 0), (-1, -1), "TOP")]
+    if t.verdict_column is not None:
+        for r, row in enumerate(t.rows, 1):
+            word = row[t.verdict_column].strip().split(" ")[0].lower()
+            if word in POSITIVE_VERDICTS:
+                style.append(("BACKGROUND", (t.verdict_column, r), (t.verdict_column, r),
+                              colors.HexColor("#e3f4e1")))
+            elif word in NEGATIVE_VERDICTS:
+                style.append(("BACKGROUND", (t.verdict_column, r), (t.verdict_column, r),
+                              colors.HexColor("#fbe3e1")))
+    table.setStyle(TableStyle(style))
+    out = [table, Spacer(1, 4 * mm)]
+    if t.caption:
+        out.insert(0, RLParagraph(f"<b>{escape(t.caption)}</b>", st["body"]))
+    return out
+
+
+def _figure(f: Figure, st: dict[str, ParagraphStyle], width: float) -> list:
+    w_px, h_px = ImageReader(str(f.path)).getSize()
+    w = min(width, 170 * mm)
+    h = w * h_px / w_px
+    if h > 200 * mm:
+        h, w = 200 * mm, 200 * mm * w_px / h_px
+    return [KeepTogether([Image(str(f.path), width=w, height=h),
+                          RLParagraph(escape(f.caption), st["caption"])]), Spacer(1, 4 * mm)]
+
+
+def write_pdf(doc: Document, path: Path) -> None:
+    """Write the report as a PDF at ``path``."""
+    _register_fonts()
+    st = _styles()
+    template = SimpleDocTemplate(str(path), pagesize=A4, leftMargin=18 * mm, rightMargin=18 * mm,
+                                 topMargin=16 * mm, bottomMargin=16 * mm, title=doc.title)
+    width = template.width
+    story: list = [RLParagraph(escape(doc.title), st["title"]),
+                   RLParagraph(escape(doc.subtitle), st["subtitle"]), Spacer(1, 6 * mm)]
+    for i, section in enumerate(doc.sections, 1):
+        if i > 1:
+            story.append(PageBreak())
+        story.append(RLParagraph(f"{i}. {escape(section.title)}", st["h2"]))
+        for block in section.blocks:
+            if isinstance(block, Paragraph):
+                story.append(RLParagraph(escape(block.text), st["body"]))
+                story.append(Spacer(1, 2 * mm))
+            elif isinstance(block, Table):
+                story += _table(block, st, width)
+            else:
+                story += _figure(block, st, width)
+
+    def _footer(canvas, document) -> None:
+        canvas.saveState()
+        canvas.setFont(_FONT, 7.5)
+        canvas.drawRightString(A4[0] - 18 * mm, 9 * mm, f"{doc.title} — page {document.page}")
+        canvas.restoreState()
+
+    template.build(story, onFirstPage=_footer, onLaterPages=_footer)
