@@ -1,0 +1,138 @@
+"""Proportional position control of the servo: limits, margins and poles (thesis 6.36-6.37).
+
+The P law x_v = K_p (x_d - x_p) closes the loop L(s) = K_p G_v(s) around the servo
+transfer function G_v = x_p/x_v of (6.33). For that third-order loop the Nyquist criterion
+gives the stability limit (6.36) and the 6 dB gain (6.37) in closed form; margins, crossovers,
+closed-loop poles and bandwidth are computed by python-control for any K_p. The stability limit
+is also found independently, from the closed-loop poles of the full linear model
+(6.30)-(6.32), see :func:`stability_limit_from_poles`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from scipy.optimize import brentq
+
+from analysis.servo import (ServoLinearization, linearize_servo, servo_spool_to_piston_tf,
+                            servo_state_space)
+from hcctrl.config import Config
+
+
+def proportional_gain_limit(lin: ServoLinearization) -> float:
+    """Largest stable K_p of the (6.33) loop, K_p = 2 (A_p/K_q) zeta_h omega_h, (6.36) [m/m]."""
+    return 2.0 * lin.piston_area_m2 / lin.K_q_m2_s * lin.zeta_h * lin.omega_h_rad_s
+
+
+def proportional_gain_for_margin(lin: ServoLinearization) -> float:
+    """K_p giving a 6 dB gain margin, K_p = (A_p/K_q) zeta_h omega_h, (6.37) [m/m]."""
+    return lin.piston_area_m2 / lin.K_q_m2_s * lin.zeta_h * lin.omega_h_rad_s
+
+
+def proportional_gain_6db(config: Config) -> float:
+    """The (6.37) gain used to resolve ``controller.kp = "6dB"`` [m of spool / m of piston].
+
+    Linearised at :func:`analysis.servo.default_operating_point`.
+
+    Parameters
+    ----------
+    config : Config
+
+    Returns
+    -------
+    float
+    """
+    return proportional_gain_for_margin(linearize_servo(config))
+
+
+def _max_real_closed_loop_pole(lin: ServoLinearization, k_p: float) -> float:
+    plant = servo_state_space(lin)[0, 0]  # x_v -> x_p of (6.30)-(6.32)
+    return float(np.max(ct.feedback(k_p * plant, 1).poles().real))
+
+
+def stability_limit_from_poles(lin: ServoLinearization) -> float:
+    """Largest stable K_p found from the closed-loop poles of the model (6.30)-(6.32) [m/m].
+
+    Independent of (6.36): the gain where the rightmost closed-loop pole of the full linear
+    model (which keeps the term B_p K_ce / A_p^2 that (6.33) drops) crosses the imaginary axis,
+    bracketed by doubling from a gain with a 1 rad/s velocity loop and refined by Brent's method.
+    """
+    k_lo = 1.0 / lin.velocity_gain_1_s
+    while _max_real_closed_loop_pole(lin, k_lo) >= 0.0:
+        k_lo /= 2.0
+    k_hi = 2.0 * k_lo
+    while _max_real_closed_loop_pole(lin, k_hi) < 0.0:
+        k_lo, k_hi = k_hi, 2.0 * k_hi
+    return brentq(lambda k: _max_real_closed_loop_pole(lin, k), k_lo, k_hi, xtol=1e-12 * k_hi,
+                  rtol=1e-12)
+
+
+@dataclass(frozen=True, eq=False)
+class ProportionalLoop:
+    """The P position loop L(s) = K_p x_p/x_v of (6.33) and its closed loop x_p/x_d.
+
+    Attributes
+    ----------
+    K_p : float
+        Proportional gain [m/m].
+    loop : control.TransferFunction
+        Open loop x_d -> x_p (error to piston position).
+    closed_loop : control.TransferFunction
+        x_p/x_d = L/(1 + L).
+    gain_margin : float
+        Gain margin as a ratio (python-control's convention); inf if none.
+    gain_margin_dB : float
+        20 log10(gain_margin) [dB].
+    phase_margin_deg : float
+        [deg].
+    phase_crossover_rad_s : float
+        Frequency where the loop phase is -180 deg [rad/s] (omega_h for (6.33)).
+    gain_crossover_rad_s : float
+        Frequency where |L| = 1 [rad/s].
+    closed_loop_poles : ndarray of complex
+        Poles of x_p/x_d [rad/s].
+    bandwidth_rad_s : float
+        -3 dB bandwidth of x_p/x_d [rad/s].
+    stable : bool
+        All closed-loop poles in the open left half-plane.
+    """
+
+    K_p: float
+    loop: ct.TransferFunction
+    closed_loop: ct.TransferFunction
+    gain_margin: float
+    gain_margin_dB: float
+    phase_margin_deg: float
+    phase_crossover_rad_s: float
+    gain_crossover_rad_s: float
+    closed_loop_poles: np.ndarray
+    bandwidth_rad_s: float
+    stable: bool
+
+
+def proportional_loop(lin: ServoLinearization, k_p: float) -> ProportionalLoop:
+    """Margins, crossovers, poles and bandwidth of the P loop for any K_p.
+
+    Margins come from :func:`control.stability_margins` with the polynomial method (exact
+    for the lightly damped hydraulic resonance, unlike a frequency grid).
+
+    Parameters
+    ----------
+    lin : ServoLinearization
+    k_p : float
+        Proportional gain [m/m], > 0.
+    """
+    loop = ct.tf(k_p * servo_spool_to_piston_tf(lin), inputs="e", outputs="x_p", name="P_loop")
+    gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop, method="poly")
+    closed = ct.feedback(loop, 1)
+    poles = closed.poles()
+    stable = bool(np.all(poles.real < 0.0))
+    return ProportionalLoop(
+        K_p=k_p, loop=loop, closed_loop=closed, gain_margin=float(gm),
+        gain_margin_dB=20.0 * math.log10(gm) if np.isfinite(gm) else math.inf,
+        phase_margin_deg=float(pm), phase_crossover_rad_s=float(wpc),
+        gain_crossover_rad_s=float(wgc), closed_loop_poles=poles,
+        bandwidth_rad_s=float(ct.bandwidth(closed)) if stable else math.nan, stable=stable)
