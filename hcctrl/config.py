@@ -147,6 +147,18 @@ class SupplyConfig:
     oil_density_kg_m3: float = key("kg/m3", "oil density", gt=0.0, le=2000.0)
     loss_time_s: float | None = key("s", "time of a loss-of-supply-pressure event; absent = none",
                                     ge=0.0, optional=True)
+    pump_flow_ratio: float = key("", "maximum pump flow (full swashplate) over the valve's Q_max "
+                                 "of (6.21)", gt=1.0, le=10.0)
+    swashplate_gain_per_bar: float = key("1/bar", "proportional swashplate controller: fraction "
+                                         "of full displacement per bar below the reference "
+                                         "(section 6.9)", gt=0.0, le=10.0)
+    line_volume_m3: float = key("m3", "oil volume of the supply line between pump and valve",
+                                gt=0.0)
+    relief_pressure_bar: float = key("bar", "relief valve crack pressure", gt=0.0, le=1500.0)
+    relief_overpressure_bar: float = key("bar", "overpressure above crack at which the relief "
+                                         "valve passes the full pump flow", gt=0.0, le=200.0)
+    loss_drain_time_s: float = key("s", "time constant of the supply-line collapse to tank after "
+                                   "the loss of supply pressure", gt=0.0, le=60.0)
 
     @property
     def pressure_Pa(self) -> float:
@@ -213,6 +225,10 @@ class FrictionConfig:
     """Cylinder Coulomb friction (section 6.3)."""
 
     coulomb_N: float = key("N", "total Coulomb friction force F_cou", ge=0.0)
+    stick_velocity_m_s: float = key("m/s", "Karnopp stick band: below this piston speed the "
+                                    "friction holds the sheave if it can", gt=0.0, le=0.1)
+    stick_time_constant_s: float = key("s", "decay time of the residual velocity inside the "
+                                       "stick band", gt=0.0, le=1.0)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -247,6 +263,19 @@ class SimConfig:
     output_rate_hz: float = key("Hz", "rate of the stored time series", gt=0.0, le=1000.0)
     integrator: str = key("", "fixed: fast fixed-step path; reference: solve_ivp at tight "
                           "tolerance", choices=("fixed", "reference"))
+    reference_rtol: float = key("", "relative tolerance of the solve_ivp reference path",
+                                gt=0.0, le=1e-2)
+    end_stop_stiffness_N_m: float = key("N/m", "contact stiffness of the piston end stops",
+                                        gt=0.0)
+    end_stop_damping_ratio: float = key("", "damping ratio of the end-stop contact with the "
+                                        "sheave mass", ge=0.0, le=5.0)
+    orifice_transition_bar: float = key("bar", "pressure drop below which the orifice law "
+                                        "(6.18) turns laminar (numerical regularisation)",
+                                        gt=0.0, le=50.0)
+    unstable_force_ratio: float = key("", "cable force above this multiple of the static force "
+                                      "is reported as an \"unstable\" event", gt=1.0)
+    event_interval_s: float = key("s", "minimum time between two reported events of one kind",
+                                  ge=0.0)
 
 
 SECTIONS: dict[str, type] = {
