@@ -1,0 +1,234 @@
+"""Metrics, spectra, plots and files of a run, checked on synthetic results with known answers.
+
+The runs here are built from closed-form signals (no plant), so each expected value follows
+from the definitions in DESIGN.md ("Attenuation") and the thesis, not from the implementation.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+import pytest
+
+from hcctrl.config import load_config
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import static_cable_force
+from sim.metrics import GROWTH_LIMIT, compute_metrics
+from sim.output import prepare_output_directory, write_run_outputs, write_timeseries_csv
+from sim.plots import RUN_FIGURES, save_run_figures
+from sim.result import CHANNELS, Event, SimulationResult
+from sim.spectra import cable_load_frequency, load_velocity_spectrum, welch_spectrum
+
+BASE = load_config(None, [])
+W_WAVE = 2.0 * math.pi / 6.0  # T = 6 s
+FS = 20.0
+
+
+def synthetic(duration_s: float = 300.0, *, config=BASE, events=(), completed=True,
+              **channels) -> SimulationResult:
+    """A run of constant channels at the static operating point, overridden by ``channels``
+    (each a function of t)."""
+    t = np.arange(0.0, duration_s + 1e-9, 1.0 / FS)
+    f_c0 = static_cable_force(config)
+    series = {name: np.zeros_like(t) for name in CHANNELS}
+    series["cable_force_N"] += f_c0
+    series["cable_length_m"] += config.cable.length_m
+    series["supply_pressure_Pa"] += config.supply.pressure_Pa
+    for name, fn in channels.items():
+        series[name] = np.asarray(fn(t), dtype=float) * np.ones_like(t)
+    return SimulationResult(time_s=t, series=series, events=tuple(events),
+                            energy={"pump": 1.0, "valve_throttling": 0.5},
+                            energy_balance_error=1e-6, steps=t.size * 25, wall_time_s=0.01,
+                            completed=completed, static_cable_force_N=f_c0, config=config,
+                            gains=ControllerGains(kp=0.08), analysis_start_s=60.0)
+
+
+def regular(amplitude=1.5, attenuation=0.9, payout_speed=0.0, **more) -> SimulationResult:
+    a_lo = (1.0 - attenuation) * amplitude
+    channels = dict(
+        tip_heave_m=lambda t: amplitude * np.sin(W_WAVE * t),
+        tip_velocity_m_s=lambda t: amplitude * W_WAVE * np.cos(W_WAVE * t),
+        load_position_m=lambda t: a_lo * np.sin(W_WAVE * t + 0.3) - payout_speed * t,
+        load_velocity_m_s=lambda t: a_lo * W_WAVE * np.cos(W_WAVE * t + 0.3) - payout_speed,
+        winch_payout_m=lambda t: payout_speed * t)
+    channels.update(more.pop("channels", {}))
+    return synthetic(**channels, **more)
+
+
+def test_attenuation_of_a_scaled_sine_is_the_scale_both_forms():
+    """1 - sigma(z_lo)/sigma(z_tip) and 1 - ptp(z_lo)/ptp(z_tip) for z_lo = 0.1 z_tip shifted."""
+    m = compute_metrics(regular(attenuation=0.9))
+    assert m.attenuation == pytest.approx(0.9, abs=1e-3)
+    assert m.attenuation_amplitude == pytest.approx(0.9, abs=2e-3)
+    assert m.tip_heave_std_m == pytest.approx(1.5 / math.sqrt(2.0), rel=1e-3)
+    assert m.load_heave_std_m == pytest.approx(0.15 / math.sqrt(2.0), rel=1e-2)
+
+
+def test_attenuation_removes_the_winch_payout_trend():
+    """DESIGN.md: the load's expected position is -payout; lowering must not count as motion."""
+    still = compute_metrics(regular(attenuation=0.95))
+    lowering = compute_metrics(regular(attenuation=0.95, payout_speed=0.5))
+    assert lowering.attenuation == pytest.approx(still.attenuation, abs=1e-9)
+
+
+def test_statistics_use_only_the_analysis_window():
+    """A large transient before analysis_start_s (the ramp-in) must not enter the statistics."""
+    f_c0 = static_cable_force(BASE)
+    r = regular(cable_force_N=lambda t: np.where(t < 50.0, 3.0 * f_c0, f_c0),
+                spool_position_m=lambda t: np.where(t < 50.0, 0.01, 0.005),
+                supply_pressure_Pa=lambda t: np.where(t < 50.0, 1.0e5, 340.0e5))
+    m = compute_metrics(r)
+    assert m.cable_force_max_N == pytest.approx(f_c0)
+    assert m.spool_max_fraction == pytest.approx(0.5)
+    assert m.supply_pressure_min_bar == pytest.approx(340.0)
+    assert m.stable
+
+
+def test_cable_load_frequency_resonates_with_6_s_waves_at_1289_m():
+    """Section 6.8.1: omega_c = sqrt(EA/(L M)) equals 2 pi / 6 s at L ~ 1289 m (100 t)."""
+    assert cable_load_frequency(BASE, 1289.0) == pytest.approx(W_WAVE, rel=1e-3)
+
+
+def test_welch_spectrum_integrates_to_the_variance_and_peaks_at_the_tone():
+    """Parseval: the integral of the one-sided PSD per rad/s is A^2/2 for A sin(w t)."""
+    t = np.arange(0.0, 600.0, 1.0 / FS)
+    x = 0.3 * np.sin(1.7 * t)
+    spec = welch_spectrum(t, x, channel="x")
+    assert spec.variance == pytest.approx(0.3 ** 2 / 2.0, rel=0.02)
+    assert spec.peak_frequency() == pytest.approx(1.7, abs=spec.d_omega_rad_s)
+    assert spec.band_variance(1.4, 2.0) == pytest.approx(spec.variance, rel=0.02)
+
+
+def test_excited_cable_load_mode_is_reported_with_its_frequency():
+    """Fig. 6.13 / 6.15: load velocity dominated by omega_c gives a cable_load_mode warning."""
+    omega_c = cable_load_frequency(BASE, BASE.cable.length_m)
+    base = regular(attenuation=0.95)
+    quiet = compute_metrics(base)
+    noisy = compute_metrics(regular(attenuation=0.95, channels=dict(
+        load_velocity_m_s=lambda t: 0.075 * W_WAVE * np.cos(W_WAVE * t)
+        + 0.4 * np.cos(omega_c * t))))
+    assert not quiet.has_event("cable_load_mode")
+    assert noisy.has_event("cable_load_mode")
+    assert noisy.cable_load_mode_share > 0.9
+    assert noisy.load_velocity_peak_rad_s == pytest.approx(omega_c, abs=0.11)
+    detail = next(e.detail for e in noisy.events if e.kind == "cable_load_mode")
+    assert f"{omega_c:.3f}" in detail
+    spectrum = load_velocity_spectrum(base)
+    assert spectrum.peak_frequency() == pytest.approx(W_WAVE, abs=spectrum.d_omega_rad_s)
+
+
+def test_growing_cable_force_oscillation_is_unstable():
+    """Fig. 6.20: an oscillation whose envelope grows linearly from 60 to 300 s (x2.5 between
+    the first and last third) exceeds the growth limit; a steady one does not."""
+    f_c0 = static_cable_force(BASE)
+    growing = compute_metrics(regular(
+        cable_force_N=lambda t: f_c0 + 1e3 * t * np.sin(W_WAVE * t)))
+    steady = compute_metrics(regular(
+        cable_force_N=lambda t: f_c0 + 2e5 * np.sin(W_WAVE * t)))
+    assert growing.cable_force_growth_ratio > GROWTH_LIMIT and not growing.stable
+    assert growing.has_event("oscillation_growth")
+    assert steady.cable_force_growth_ratio == pytest.approx(1.0, abs=0.02) and steady.stable
+
+
+def test_slack_fraction_and_snap_load_of_a_clipped_force():
+    """F_c = max(F0 (1 + 1.5 sin wt), 0): slack while sin < -2/3, i.e. a share
+    (pi - 2 asin(2/3)) / (2 pi) of the time, and the peak after re-tensioning is 2.5 F0."""
+    f_c0 = static_cable_force(BASE)
+    m = compute_metrics(regular(
+        cable_force_N=lambda t: np.maximum(f_c0 * (1.0 + 1.5 * np.sin(W_WAVE * t)), 0.0)))
+    expected = (math.pi - 2.0 * math.asin(2.0 / 3.0)) / (2.0 * math.pi)
+    assert m.slack_fraction == pytest.approx(expected, abs=0.01)
+    assert m.snap_load_max_N == pytest.approx(2.5 * f_c0, rel=1e-3)
+    assert m.cable_force_min_N == 0.0
+    assert not m.stable and any("slack" in r for r in m.instability_reasons)
+
+
+def test_taut_cable_has_no_snap_load():
+    m = compute_metrics(regular())
+    assert m.slack_fraction == 0.0 and m.snap_load_max_N == 0.0
+
+
+def test_events_end_stop_and_plant_instability_are_judged():
+    events = (Event(100.0, "end_stop", "upper stop"), Event(150.0, "unstable", "diverging"))
+    m = compute_metrics(regular(events=events))
+    assert m.end_stop_hit and not m.stable
+    assert [e.kind for e in m.events][:2] == ["end_stop", "unstable"]
+
+
+def test_non_finite_run_is_judged_on_its_finite_part_and_serialises():
+    """A run stopped on NaN: metrics from the finite samples, stable = False, valid JSON."""
+    r = regular(events=(Event(200.0, "non_finite", "state not finite"),), completed=False,
+                channels=dict(
+                    cable_force_N=lambda t: np.where(t < 200.0, static_cable_force(BASE),
+                                                     np.nan),
+                    load_position_m=lambda t: np.where(t < 200.0, 0.15 * np.sin(W_WAVE * t),
+                                                       np.nan)))
+    m = compute_metrics(r)
+    assert not m.stable and not m.completed
+    assert m.attenuation == pytest.approx(0.9, abs=0.01)
+    text = json.dumps(m.to_json_dict(), allow_nan=False)
+    assert json.loads(text)["events"][0] == {"time_s": 200.0, "kind": "non_finite",
+                                             "detail": "state not finite"}
+
+
+def test_json_dict_carries_the_issue_keys_in_plain_types():
+    keys = {"attenuation", "attenuation_amplitude", "tip_heave_std_m", "load_heave_std_m",
+            "cable_force_min_N", "cable_force_max_N", "cable_force_static_N", "slack_fraction",
+            "snap_load_max_N", "stroke_used_m", "end_stop_hit", "spool_max_fraction",
+            "piston_speed_max_m_s", "supply_pressure_min_bar", "supply_pressure_max_bar",
+            "energy_balance_error", "stable", "events", "duration_s", "steps", "wall_time_s",
+            "energy_J"}
+    d = compute_metrics(regular()).to_json_dict()
+    assert keys <= d.keys()
+    assert isinstance(d["stable"], bool) and isinstance(d["steps"], int)
+    json.dumps(d, allow_nan=False)
+
+
+def test_timeseries_csv_round_trips_with_unit_named_header(tmp_path):
+    r = regular()
+    path = write_timeseries_csv(r, tmp_path / "ts.csv")
+    header = path.read_text().splitlines()[0].split(",")
+    assert header == ["time_s", *r.series]
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    np.testing.assert_allclose(data[:, header.index("tip_heave_m")], r.series["tip_heave_m"],
+                               rtol=1e-8, atol=1e-12)
+
+
+def test_run_outputs_write_csv_metrics_and_every_figure(tmp_path):
+    r = regular()
+    out = write_run_outputs(r, compute_metrics(r), tmp_path / "new" / "dir")
+    assert set(out.figures) == set(RUN_FIGURES)
+    for p in out.all_paths():
+        assert p.is_file() and p.stat().st_size > 0
+    assert json.loads(out.metrics_json.read_text())["attenuation"] == pytest.approx(0.9, abs=1e-3)
+
+
+def test_passive_pv_figure_is_left_out_without_the_passive_cylinder(tmp_path):
+    cfg = BASE.replace(**{"passive.enabled": False})
+    paths = save_run_figures(synthetic(config=cfg), tmp_path)
+    assert "passive_pv" not in paths and "cable_force" in paths
+
+
+def test_output_directory_that_cannot_be_created_is_a_config_error(tmp_path):
+    from hcctrl.errors import ConfigError
+
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ConfigError, match="--out"):
+        prepare_output_directory(blocker / "sub")
+
+
+def test_every_plot_takes_an_axis_and_labels_it():
+    from matplotlib.figure import Figure
+
+    r = regular()
+    for name, plot in RUN_FIGURES.items():
+        ax = Figure().add_subplot()
+        assert plot(r, ax) is ax
+        assert ax.get_xlabel() and ax.get_ylabel() and ax.get_title(), name
