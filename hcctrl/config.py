@@ -96,6 +96,8 @@ class VesselConfig:
     draft_m: float = key("m", "draft of the closed-form RAO vessel", gt=0.0, le=40.0)
     block_coefficient: float = key("", "block coefficient C_b of the closed-form RAO vessel",
                                    gt=0.0, le=1.0)
+    wamit_length_m: float = key("m", "WAMIT unit length ULEN of a .4 RAO file (rotations there "
+                                "are given per A/ULEN)", gt=0.0)
 
 
 @dataclass(frozen=True, kw_only=True)
