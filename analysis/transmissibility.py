@@ -1,0 +1,155 @@
+"""Load transmissibility T(jw) = z_lo/z_tip of the compensated lift and predicted attenuation.
+
+Two attenuation forms (DESIGN.md), always named in results:
+
+* regular (amplitude) form: 1 - |T(jw)| at the wave frequency, the steady forced response;
+* irregular (std) form: 1 - sqrt(integral |T|^2 S_tip dw / integral S_tip dw), the
+  standard-deviation ratio of load and crane-tip heave for the tip spectrum S_tip.
+
+The quadratic drag (6.5) is linearised as d = k (1/2 rho C_d A_p) V: harmonic balance with
+k = 8/(3 pi) and V the load-velocity amplitude for regular waves; Gaussian (stochastic)
+linearisation with k = sqrt(8/pi) and V the load-velocity std for irregular seas. V depends on
+d through T, so d is the fixed point d = g(d), solved by Brent's method. The forced response
+is predicted even when the cable-load mode itself is unstable (P control on stiff cables,
+:mod:`analysis.tension_feedback`); that mode's pole is reported separately.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import control as ct
+import numpy as np
+from scipy.integrate import simpson
+from scipy.optimize import brentq
+
+from analysis.lift import lift_system
+from analysis.servo import ServoLinearization
+from hcctrl.config import Config
+from hcctrl.controller import ControllerGains
+
+HARMONIC_DRAG_FACTOR = 8.0 / (3.0 * math.pi)  # equivalent linear damping of |v| v, sinusoid
+GAUSSIAN_DRAG_FACTOR = math.sqrt(8.0 / math.pi)  # ... for a Gaussian velocity
+
+
+@dataclass(frozen=True)
+class AttenuationPrediction:
+    """Predicted load attenuation of the linear model.
+
+    Attributes
+    ----------
+    form : str
+        ``"regular amplitude 1-|T(jw)|"`` or ``"irregular std 1-sigma(z_lo)/sigma(z_tip)"``.
+    attenuation : float
+        The predicted attenuation (1 = perfect).
+    heave_ratio : float
+        |T(jw)| (regular) or sigma(z_lo)/sigma(z_tip) (irregular).
+    drag_N_s_m : float
+        Linearised drag d [N s/m] at the fixed point.
+    load_velocity_m_s : float
+        Load-velocity amplitude (regular) or std (irregular) [m/s].
+    length_m : float
+        Cable length [m].
+    """
+
+    form: str
+    attenuation: float
+    heave_ratio: float
+    drag_N_s_m: float
+    load_velocity_m_s: float
+    length_m: float
+
+
+def _drag_constant(config: Config) -> float:
+    load = config.load
+    return 0.5 * load.water_density_kg_m3 * load.drag_coefficient * load.projected_area_m2  # (6.5)
+
+
+def transmissibility(system: ct.StateSpace, omega_rad_s: np.ndarray) -> np.ndarray:
+    """Complex T(jw) = z_lo/z_tip of a :func:`analysis.lift.lift_system` on a grid.
+
+    Evaluated through the equivalent transfer function (agrees with
+    :func:`control.frequency_response` to ~1e-12 and is ~20 times faster on long grids).
+    """
+    w = np.atleast_1d(np.asarray(omega_rad_s, dtype=float))
+    return np.asarray(ct.tf(system[0, 0])(1j * w), dtype=complex).ravel()
+
+
+def _fixed_point_drag(velocity_for_drag: Callable[[float], float], factor: float) -> float:
+    g = lambda d: factor * velocity_for_drag(d)  # noqa: E731
+    d_max = g(0.0)
+    if d_max <= 0.0 or not np.isfinite(d_max):
+        return max(d_max, 0.0) if np.isfinite(d_max) else 0.0
+    # g falls with d (more drag, less velocity), so d - g(d) < 0 at 0 and > 0 at 2 g(0)
+    return brentq(lambda d: d - g(d), 0.0, 2.0 * d_max, rtol=1e-6)
+
+
+def predict_regular_attenuation(config: Config, lin: ServoLinearization, gains: ControllerGains,
+                                *, period_s: float, tip_amplitude_m: float,
+                                length_m: float | None = None) -> AttenuationPrediction:
+    """Regular-wave attenuation 1 - |T(jw)| at w = 2 pi / T (amplitude form).
+
+    Parameters
+    ----------
+    config : Config
+    lin : ServoLinearization
+    gains : ControllerGains
+    period_s : float
+        Wave (encounter) period [s].
+    tip_amplitude_m : float
+        Crane-tip heave amplitude [m] (sets the drag linearisation only).
+    length_m : float, optional
+        Cable length [m]; defaults to ``config.cable.length_m``.
+    """
+    length = config.cable.length_m if length_m is None else length_m
+    w = 2.0 * math.pi / period_s
+    c = _drag_constant(config)
+
+    def ratio(d: float) -> float:
+        sys = lift_system(config, lin, gains, length_m=length, drag_N_s_m=d)
+        return float(abs(transmissibility(sys, [w])[0]))
+
+    drag = _fixed_point_drag(lambda d: c * w * tip_amplitude_m * ratio(d), HARMONIC_DRAG_FACTOR)
+    r = ratio(drag)
+    return AttenuationPrediction(form="regular amplitude 1-|T(jw)|", attenuation=1.0 - r,
+                                 heave_ratio=r, drag_N_s_m=drag,
+                                 load_velocity_m_s=w * tip_amplitude_m * r, length_m=length)
+
+
+def predict_irregular_attenuation(config: Config, lin: ServoLinearization, gains: ControllerGains,
+                                  omega_rad_s: np.ndarray, tip_density: np.ndarray, *,
+                                  length_m: float | None = None) -> AttenuationPrediction:
+    """Irregular-sea attenuation 1 - sqrt(int |T|^2 S_tip dw / int S_tip dw) (std form).
+
+    Parameters
+    ----------
+    config : Config
+    lin : ServoLinearization
+    gains : ControllerGains
+    omega_rad_s : ndarray
+        Increasing frequency grid [rad/s].
+    tip_density : ndarray
+        Crane-tip heave spectrum S_tip on that grid [m^2 s/rad].
+    length_m : float, optional
+        Cable length [m]; defaults to ``config.cable.length_m``.
+    """
+    length = config.cable.length_m if length_m is None else length_m
+    w = np.asarray(omega_rad_s, dtype=float)
+    s = np.asarray(tip_density, dtype=float)
+    m0_tip = simpson(s, x=w)
+    c = _drag_constant(config)
+
+    def gain2(d: float) -> np.ndarray:
+        sys = lift_system(config, lin, gains, length_m=length, drag_N_s_m=d)
+        return np.abs(transmissibility(sys, w)) ** 2
+
+    def velocity_std(d: float) -> float:
+        return math.sqrt(simpson(w ** 2 * gain2(d) * s, x=w))
+
+    drag = _fixed_point_drag(lambda d: c * velocity_std(d), GAUSSIAN_DRAG_FACTOR)
+    r = math.sqrt(simpson(gain2(drag) * s, x=w) / m0_tip)
+    return AttenuationPrediction(form="irregular std 1-sigma(z_lo)/sigma(z_tip)",
+                                 attenuation=1.0 - r, heave_ratio=r, drag_N_s_m=drag,
+                                 load_velocity_m_s=velocity_std(drag), length_m=length)
