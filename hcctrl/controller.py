@@ -1,7 +1,11 @@
 """Controller gains of the compensator laws (sections 6.5.2 and 6.7).
 
 P position control x_v = K_p (x_d - x_p) toward x_d = -z_tip/2 (6.1), plus cable-tension
-feedback on the reference: x_d += K_I * integral(F_c - F_c0) dt + K_P * (F_c - F_c0).
+feedback on the reference: x_d -= K_I * integral(F_c - F_c0) dt + K_P * (F_c - F_c0), i.e.
+x_d = -z_tip/2 - K_I integral(F_c - F_c0) dt - K_P (F_c - F_c0) with K_I, K_P >= 0: a tension
+above the static F_c0 lowers the sheave (pays cable out). With this sign the integral term
+damps the cable-load mode; with the opposite sign any K_I > 0 destabilises it
+(analysis.tension_feedback, tests/test_analysis_tension.py).
 The config may say ``kp = "6dB"``; the number behind it, (6.37), comes from the linear
 analysis, so the composition layer resolves it and hands the plant plain numbers.
 """
