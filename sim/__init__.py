@@ -1,0 +1,12 @@
+"""Nonlinear verification of the heave compensator (thesis sections 6.1-6.9).
+
+``run_simulation(config, gains, tip=None) -> SimulationResult`` is the entry point; the plant
+is built from bond-graph components (:mod:`sim.components`) composed in one compiled
+right-hand side (:mod:`sim.plant`) with a fixed-step and a solve_ivp integrator
+(:mod:`sim.integrate`).
+"""
+
+from sim.result import CHANNELS, EVENT_KINDS, Event, SimulationResult
+from sim.run import run_simulation
+
+__all__ = ["CHANNELS", "EVENT_KINDS", "Event", "SimulationResult", "run_simulation"]

@@ -1,0 +1,282 @@
+"""Plant parameters of the nonlinear model, from a Config and its static dimensioning.
+
+The compiled right-hand side (:mod:`sim.plant`) takes its parameters as one flat float64
+array (numba-friendly); :class:`PlantParameters` is the readable, named form of that array and
+the single place where config values (bar, ratios) become SI model coefficients. The
+indices ``P_<FIELD>`` into the array are generated from the dataclass field order, so they
+cannot drift apart from the names.
+
+The initial state is the exact static equilibrium of the model at t = 0 (DESIGN.md; brief):
+passive precharge from :func:`hcctrl.dimensioning.passive_precharge_pressure`, active chamber
+pressures from force balance and zero net flow (valve opened just enough to feed the leakage),
+cable stretched by F_c0 / K_c.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import astuple, dataclass, fields
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hcctrl.config import BAR, Config
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G, dimension, passive_precharge_pressure, static_cable_force
+from hcctrl.errors import ConfigError
+from sim.components.valve import orifice_shape
+
+
+@dataclass(frozen=True)
+class PlantParameters:
+    """Coefficients of the nonlinear plant, SI units (thesis symbols in brackets)."""
+
+    g: float  # gravity [m/s^2]
+    # sheave (6.6)
+    sheave_mass_kg: float  # m_t
+    viscous_N_s_m: float  # B = B_phc + B_ahc (6.7-6.8)
+    coulomb_N: float  # F_cou (section 6.3)
+    stick_velocity_m_s: float  # Karnopp band
+    stick_damping_N_s_m: float  # decay of the residual velocity in the band
+    half_stroke_m: float  # end stops at +-stroke/2
+    end_stop_stiffness_N_m: float
+    end_stop_damping_N_s_m: float
+    # load (6.4-6.5) and cable (6.2-6.3)
+    load_mass_kg: float  # M_lo + A_lo (inertia without cable)
+    load_dry_mass_kg: float  # M_lo (weight)
+    buoyancy_N: float  # rho V_disp g
+    drag_half_rho_cd_a: float  # 1/2 rho C_d A_p (6.5)
+    cable_mass_per_length_kg_m: float
+    ea_N: float
+    length0_m: float  # L(0)
+    winch_speed_m_s: float
+    elongation0_m: float  # F_c0 / K_c(0)
+    piston0_m: float  # x_p(0), the reference of the cable geometry
+    static_cable_force_N: float  # F_c0
+    # passive gas cylinder (6.14-6.16)
+    passive_enabled: float
+    area_p1_m2: float
+    area_p2_m2: float
+    volume_p10_m3: float
+    volume_p20_m3: float
+    kappa: float
+    # active cylinder (6.25-6.27) and servo valve (6.18)
+    active_enabled: float
+    area_a1_m2: float
+    area_a2_m2: float
+    volume_a10_m3: float
+    volume_a20_m3: float
+    beta_Pa: float
+    internal_leakage_m3_s_Pa: float  # C_im
+    external_leakage_m3_s_Pa: float  # C_em
+    orifice_gain: float  # C_d b sqrt(2/rho): q = gain x_v sqrt(dp) [m^2/s / sqrt(Pa) per m]
+    spool_max_m: float
+    orifice_transition_Pa: float
+    tank_Pa: float
+    # balance valve (section 6.8.2)
+    balance_enabled: float
+    balance_crack_Pa: float
+    # supply (section 6.9)
+    supply_reference_Pa: float
+    pump_flow_max_m3_s: float
+    swashplate_gain_per_Pa: float
+    line_volume_m3: float
+    relief_Pa: float
+    relief_gain_m3_s_Pa: float
+    loss_time_s: float  # inf = never
+    drain_gain_m3_s_Pa: float
+    # controller (6.1, section 6.7)
+    kp: float
+    tension_integral_gain: float
+    tension_proportional_gain: float
+    # input and reporting
+    ramp_s: float
+    unstable_force_N: float
+    event_interval_s: float
+
+    def as_array(self) -> np.ndarray:
+        """The flat float64 array the compiled plant reads (indices ``P_<FIELD>``)."""
+        return np.array(astuple(self), dtype=np.float64)
+
+
+_FIELDS = [f.name for f in fields(PlantParameters)]
+for _i, _name in enumerate(_FIELDS):
+    globals()["P_" + _name.upper()] = _i
+N_PARAMETERS = len(_FIELDS)
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """The static operating point at t = 0.
+
+    Attributes
+    ----------
+    piston_m : x_p(0) [m] (nonzero only when the active cylinder feeds leakage at rest).
+    p_a1_Pa, p_a2_Pa : active chamber gauge pressures [Pa].
+    p_p1_Pa, p_p2_Pa : passive absolute pressures [Pa].
+    supply_Pa : supply-line pressure [Pa].
+    spool_m : x_v(0) [m].
+    """
+
+    piston_m: float
+    p_a1_Pa: float
+    p_a2_Pa: float
+    p_p1_Pa: float
+    p_p2_Pa: float
+    supply_Pa: float
+    spool_m: float
+
+
+def plant_parameters(config: Config, gains: ControllerGains) -> PlantParameters:
+    """Model coefficients for ``config`` with the numeric controller ``gains``.
+
+    Parameters
+    ----------
+    config : Config
+    gains : ControllerGains
+
+    Returns
+    -------
+    PlantParameters
+    """
+    dim = dimension(config)
+    act, pas, sup, fr, sim = config.active, config.passive, config.supply, config.friction, \
+        config.sim
+    load, cable = config.load, config.cable
+    f_c0 = static_cable_force(config)
+    k_c0 = cable.ea_N / cable.length_m
+    viscous = dim.damping_passive_N_s_m + (dim.damping_active_N_s_m if act.enabled else 0.0)
+    m_t = act.moving_mass_kg
+    k_es = sim.end_stop_stiffness_N_m
+    area = dim.piston_area_m2
+    holding_pressure = (2.0 * f_c0 + m_t * G) / area  # load-induced pressure in chamber 1
+    pump_max = sup.pump_flow_ratio * dim.q_max_m3_s
+    line_beta_over_v = sup.oil_bulk_modulus_Pa / sup.line_volume_m3
+    eq = static_equilibrium(config, gains)
+    return PlantParameters(
+        g=G,
+        sheave_mass_kg=m_t,
+        viscous_N_s_m=viscous,
+        coulomb_N=fr.coulomb_N,
+        stick_velocity_m_s=fr.stick_velocity_m_s,
+        stick_damping_N_s_m=m_t / fr.stick_time_constant_s,
+        half_stroke_m=act.stroke_m / 2.0,
+        end_stop_stiffness_N_m=k_es,
+        end_stop_damping_N_s_m=2.0 * sim.end_stop_damping_ratio * math.sqrt(k_es * m_t),
+        load_mass_kg=load.mass_kg + load.added_mass_kg,
+        load_dry_mass_kg=load.mass_kg,
+        buoyancy_N=load.water_density_kg_m3 * load.volume_m3 * G,
+        drag_half_rho_cd_a=0.5 * load.water_density_kg_m3 * load.drag_coefficient
+        * load.projected_area_m2,
+        cable_mass_per_length_kg_m=cable.mass_per_length_kg_m,
+        ea_N=cable.ea_N,
+        length0_m=cable.length_m,
+        winch_speed_m_s=config.winch.speed_m_s,
+        elongation0_m=f_c0 / k_c0,
+        piston0_m=eq.piston_m,
+        static_cable_force_N=f_c0,
+        passive_enabled=float(pas.enabled),
+        area_p1_m2=pas.area_piston_side_m2,
+        area_p2_m2=pas.area_rod_side_m2,
+        volume_p10_m3=pas.gas_volume_m3,
+        volume_p20_m3=pas.rod_side_volume_m3,
+        kappa=pas.polytropic_index,
+        active_enabled=float(act.enabled),
+        area_a1_m2=area,
+        area_a2_m2=area,
+        volume_a10_m3=dim.chamber_volume_m3,
+        volume_a20_m3=dim.chamber_volume_m3,
+        beta_Pa=sup.oil_bulk_modulus_Pa,
+        internal_leakage_m3_s_Pa=config.valve.internal_leakage_m3_s_Pa,
+        external_leakage_m3_s_Pa=config.valve.external_leakage_m3_s_Pa,
+        orifice_gain=_orifice_gain(config),
+        spool_max_m=config.valve.spool_max_m,
+        orifice_transition_Pa=sim.orifice_transition_bar * BAR,
+        tank_Pa=sup.tank_pressure_Pa,
+        balance_enabled=float(config.balance_valve.enabled),
+        balance_crack_Pa=config.balance_valve.crack_ratio * holding_pressure,
+        supply_reference_Pa=sup.pressure_Pa,
+        pump_flow_max_m3_s=pump_max,
+        swashplate_gain_per_Pa=sup.swashplate_gain_per_bar / BAR,
+        line_volume_m3=sup.line_volume_m3,
+        relief_Pa=sup.relief_pressure_bar * BAR,
+        relief_gain_m3_s_Pa=pump_max / (sup.relief_overpressure_bar * BAR),
+        loss_time_s=math.inf if sup.loss_time_s is None else sup.loss_time_s,
+        drain_gain_m3_s_Pa=1.0 / (line_beta_over_v * sup.loss_drain_time_s),
+        kp=gains.kp,
+        tension_integral_gain=gains.tension_integral_gain,
+        tension_proportional_gain=gains.tension_proportional_gain,
+        ramp_s=sim.ramp_s,
+        unstable_force_N=sim.unstable_force_ratio * f_c0,
+        event_interval_s=sim.event_interval_s,
+    )
+
+
+def _orifice_gain(config: Config) -> float:
+    """C_d b sqrt(2/rho): per-port orifice q = C_d b x_v sqrt(2 dp / rho), (6.18) and (6.22)."""
+    dim = dimension(config)
+    return (config.valve.discharge_coefficient * dim.flow_area_coefficient_m
+            * math.sqrt(2.0 / config.supply.oil_density_kg_m3))
+
+
+def static_equilibrium(config: Config, gains: ControllerGains) -> Equilibrium:
+    """The model's static operating point at t = 0 (no waves, cable at F_c0).
+
+    With the passive cylinder balancing 2 F_c0 + m_t g the active cylinder carries nothing:
+    the valve sits at its null and both chambers at (p_s + p_t)/2. Otherwise the active
+    cylinder carries the load difference: p_a1 - p_a2 = F / A_p, and the valve opens
+    (x_v = -K_p x_p) just enough that the supply-to-chamber-1 and chamber-2-to-tank orifice
+    flows feed the leakage, (6.25)-(6.26) with zero derivatives. The pump then delivers that
+    flow, which sets the supply pressure's droop under the proportional swashplate loop.
+    """
+    dim = dimension(config)
+    sup, pas, act, valve = config.supply, config.passive, config.active, config.valve
+    f_c0 = static_cable_force(config)
+    p_t = sup.tank_pressure_Pa
+    if pas.enabled:
+        p_p1 = passive_precharge_pressure(config)
+        p_p2 = pas.rod_side_pressure_Pa
+        f_passive = p_p1 * pas.area_piston_side_m2 - p_p2 * pas.area_rod_side_m2
+    else:
+        p_p1 = p_p2 = 0.0
+        f_passive = 0.0
+    if not act.enabled:
+        return Equilibrium(piston_m=0.0, p_a1_Pa=0.0, p_a2_Pa=0.0, p_p1_Pa=p_p1, p_p2_Pa=p_p2,
+                           supply_Pa=0.0, spool_m=0.0)
+    area = dim.piston_area_m2
+    p_load = (2.0 * f_c0 + act.moving_mass_kg * G - f_passive) / area  # p_a1 - p_a2
+    c_im, c_em = valve.internal_leakage_m3_s_Pa, valve.external_leakage_m3_s_Pa
+    gain_sw = sup.swashplate_gain_per_bar / BAR
+    pump_max = sup.pump_flow_ratio * dim.q_max_m3_s
+    dp_tr = config.sim.orifice_transition_bar * BAR
+    magnitude = abs(p_load)
+    p_s = sup.pressure_Pa
+    p_low, q_in, spool = 0.5 * (p_s + p_t), 0.0, 0.0
+    if magnitude > 0.0 or c_em > 0.0:
+        for _ in range(50):  # fixed point in the supply droop; converges in a few passes
+            if p_s - p_t <= magnitude:
+                raise ConfigError("active.max_force_N", act.max_force_N,
+                                  "a cylinder whose supply pressure can carry the static load")
+
+            def imbalance(p_lo: float) -> float:
+                """Ratio of the two port flows minus the ratio the leakage demands."""
+                p_hi = p_lo + magnitude
+                need_in = c_im * magnitude + c_em * p_hi  # into the loaded chamber
+                need_out = c_im * magnitude - c_em * p_lo  # out of the other one
+                return (orifice_shape(p_s - p_hi, dp_tr) * need_out
+                        - orifice_shape(p_lo - p_t, dp_tr) * need_in)
+
+            p_low = brentq(imbalance, p_t, p_s - magnitude, xtol=1e-9, rtol=1e-15)
+            q_in = c_im * magnitude + c_em * (p_low + magnitude)
+            p_s_new = sup.pressure_Pa - q_in / (pump_max * gain_sw)
+            converged = abs(p_s_new - p_s) < 1e-9 * sup.pressure_Pa
+            p_s = p_s_new
+            if converged:
+                break
+        spool = q_in / (_orifice_gain(config) * orifice_shape(p_s - p_low - magnitude, dp_tr))
+    sign = 1.0 if p_load >= 0.0 else -1.0
+    x_v = sign * spool
+    p_high = p_low + magnitude
+    p_a1, p_a2 = (p_high, p_low) if sign > 0 else (p_low, p_high)
+    return Equilibrium(piston_m=-x_v / gains.kp, p_a1_Pa=p_a1, p_a2_Pa=p_a2, p_p1_Pa=p_p1,
+                       p_p2_Pa=p_p2, supply_Pa=p_s, spool_m=x_v)

@@ -1,0 +1,259 @@
+"""The one right-hand side of the nonlinear plant: the components of :mod:`sim.components`
+connected as in fig. 6.1 / 6.2.
+
+State vector (indices ``X_*``): piston position and velocity relative to the vessel, load
+position (relative to its static position at t = 0) and velocity, active chamber pressures
+(gauge), passive gas pressures (absolute), supply-line pressure (gauge), the integral of the
+cable-force deviation (tension feedback), and one integrator per energy flow of the audit
+(``X_E_*``, [J]). ``evaluate`` also fills an auxiliary vector (``A_*``) with the algebraic
+quantities the recorder and the event detector need.
+
+The crane-tip kinematics (z, z', z'') are an input (a flow source in bond-graph terms): the
+caller evaluates the tip motion and passes it in, so the same ``evaluate`` serves the
+fixed-step loop and the solve_ivp reference path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from sim import parameters as P
+from sim.components.controller import piston_reference, spool_command
+from sim.components.gas import gas_energy, gas_pressure_rate
+from sim.components.hydraulics import oil_energy, oil_pressure_rate
+from sim.components.mechanics import (cable_force, end_stop_energy, end_stop_force,
+                                      karnopp_friction, morison_drag)
+from sim.components.supply import relief_flow, swashplate_fraction
+from sim.components.valve import balance_valve_holding, chamber_port_flow, orifice_flow
+
+# --- state indices -------------------------------------------------------------------------
+X_XP, X_VP, X_ZLO, X_VLO, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION = range(10)
+ENERGY_FLOWS: tuple[str, ...] = (
+    "pump", "vessel_work", "winch_work",  # supplied to the system
+    "valve_throttling", "balance_valve", "leakage", "friction_viscous", "friction_coulomb",
+    "end_stop", "drag", "relief", "supply_drain", "tank_return",  # leaving it
+)
+N_SUPPLIED = 3
+X_E0 = 10  # first energy integrator
+(X_E_PUMP, X_E_VESSEL, X_E_WINCH, X_E_THROTTLE, X_E_BALANCE, X_E_LEAK, X_E_VISC, X_E_COUL,
+ X_E_END_STOP, X_E_DRAG, X_E_RELIEF, X_E_DRAIN, X_E_TANK) = range(X_E0, X_E0 + 13)
+N_STATE = X_E0 + len(ENERGY_FLOWS)
+
+# --- auxiliary outputs ---------------------------------------------------------------------
+(A_FC, A_XV, A_XD, A_ALPHA, A_QRELIEF, A_BV_HOLD, A_SPOOL_SAT, A_LENGTH, A_PAYOUT,
+ A_GAS_VOLUME, A_END_STOP) = range(11)
+N_AUX = 11
+
+STORED_ENERGIES: tuple[str, ...] = ("kinetic", "potential", "cable_strain", "gas",
+                                    "oil_compression", "end_stop_strain")
+
+
+@njit(cache=True)
+def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float, a_tip: float,
+             dx: np.ndarray, aux: np.ndarray) -> None:
+    """Time derivative ``dx`` of the state ``x`` at time ``t`` [SI], and the aux quantities.
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    x : ndarray
+        State (``X_*`` indices).
+    p : ndarray
+        Plant parameters (:class:`sim.parameters.PlantParameters` as array).
+    z_tip, v_tip, a_tip : float
+        Crane-tip heave [m], velocity [m/s], acceleration [m/s^2] (ramp applied).
+    dx, aux : ndarray
+        Outputs, filled in place.
+    """
+    x_p, v_p, z_lo, v_lo = x[X_XP], x[X_VP], x[X_ZLO], x[X_VLO]
+    p_a1, p_a2 = max(x[X_PA1], 0.0), max(x[X_PA2], 0.0)
+    p_p1, p_p2 = x[X_PP1], x[X_PP2]
+    p_s = max(x[X_PS], 0.0)
+    g = p[P.P_G]
+    m_t = p[P.P_SHEAVE_MASS_KG]
+
+    # cable (6.2-6.3) with winch payout
+    v_w = p[P.P_WINCH_SPEED_M_S]
+    payout = v_w * t
+    length = p[P.P_LENGTH0_M] + payout
+    k_c = p[P.P_EA_N] / length
+    elongation = (p[P.P_ELONGATION0_M] + z_tip + 2.0 * (x_p - p[P.P_PISTON0_M]) - z_lo - payout)
+    f_c = cable_force(k_c, elongation)
+
+    # controller (6.1, section 6.7)
+    force_error = f_c - p[P.P_STATIC_CABLE_FORCE_N]
+    x_d = piston_reference(z_tip, force_error, x[X_TENSION], p[P.P_TENSION_INTEGRAL_GAIN],
+                           p[P.P_TENSION_PROPORTIONAL_GAIN])
+    x_v_max = p[P.P_SPOOL_MAX_M]
+    x_v = spool_command(p[P.P_KP], x_d, x_p, x_v_max)
+
+    # passive gas cylinder (6.14-6.16)
+    f_passive = 0.0
+    dp_p1 = 0.0
+    dp_p2 = 0.0
+    v_g1 = p[P.P_VOLUME_P10_M3] + p[P.P_AREA_P1_M2] * x_p
+    if p[P.P_PASSIVE_ENABLED] > 0.0:
+        a_p1, a_p2 = p[P.P_AREA_P1_M2], p[P.P_AREA_P2_M2]
+        v_g2 = p[P.P_VOLUME_P20_M3] - a_p2 * x_p
+        f_passive = p_p1 * a_p1 - p_p2 * a_p2
+        dp_p1 = gas_pressure_rate(p_p1, v_g1, a_p1 * v_p, p[P.P_KAPPA])
+        dp_p2 = gas_pressure_rate(p_p2, v_g2, -a_p2 * v_p, p[P.P_KAPPA])
+
+    # supply (section 6.9)
+    lost = t >= p[P.P_LOSS_TIME_S]
+    p_t = p[P.P_TANK_PA]
+    alpha = 0.0
+    q_pump = 0.0
+    q_relief = 0.0
+    q_drain = 0.0
+    f_active = 0.0
+    dp_a1 = 0.0
+    dp_a2 = 0.0
+    dp_s = 0.0
+    throttling = 0.0
+    balance_loss = 0.0
+    leak_power = 0.0
+    q_tank = 0.0
+    bv_hold = 0.0
+    if p[P.P_ACTIVE_ENABLED] > 0.0:
+        alpha = swashplate_fraction(p_s, p[P.P_SUPPLY_REFERENCE_PA],
+                                    p[P.P_SWASHPLATE_GAIN_PER_PA], lost)
+        q_pump = alpha * p[P.P_PUMP_FLOW_MAX_M3_S]
+        q_relief = relief_flow(p_s, p[P.P_RELIEF_PA], p[P.P_RELIEF_GAIN_M3_S_PA])
+        if lost:
+            q_drain = p[P.P_DRAIN_GAIN_M3_S_PA] * (p_s - p_t)
+
+        # four-way servo valve (6.18): edges S->1, 2->T for x_v > 0; S->2, 1->T for x_v < 0
+        k_or = p[P.P_ORIFICE_GAIN]
+        dp_tr = p[P.P_ORIFICE_TRANSITION_PA]
+        g_pos = k_or * max(x_v, 0.0)
+        g_neg = k_or * max(-x_v, 0.0)
+        balance = p[P.P_BALANCE_ENABLED] > 0.0
+        crack = p[P.P_BALANCE_CRACK_PA]
+        q_s1, w_s1, b_s1 = chamber_port_flow(g_pos, p_s, p_a1, dp_tr, balance, crack)
+        q_t1, w_t1, b_t1 = chamber_port_flow(g_neg, p_t, p_a1, dp_tr, balance, crack)
+        q_s2 = orifice_flow(g_neg, p_s - p_a2, dp_tr)
+        q_t2 = orifice_flow(g_pos, p_t - p_a2, dp_tr)
+        throttling = w_s1 + w_t1 + (p_s - p_a2) * q_s2 + (p_t - p_a2) * q_t2
+        balance_loss = b_s1 + b_t1
+        if balance and (balance_valve_holding(g_pos, p_s, p_a1, crack)
+                        or balance_valve_holding(g_neg, p_t, p_a1, crack)):
+            bv_hold = 1.0
+
+        # chambers (6.25-6.26)
+        a_1, a_2 = p[P.P_AREA_A1_M2], p[P.P_AREA_A2_M2]
+        c_im, c_em = p[P.P_INTERNAL_LEAKAGE_M3_S_PA], p[P.P_EXTERNAL_LEAKAGE_M3_S_PA]
+        q_int = c_im * (p_a1 - p_a2)
+        beta = p[P.P_BETA_PA]
+        v_1 = p[P.P_VOLUME_A10_M3] + a_1 * x_p
+        v_2 = p[P.P_VOLUME_A20_M3] - a_2 * x_p
+        dp_a1 = oil_pressure_rate(x[X_PA1], v_1, q_s1 + q_t1 - q_int - c_em * p_a1 - a_1 * v_p,
+                                  beta)
+        dp_a2 = oil_pressure_rate(x[X_PA2], v_2, q_s2 + q_t2 + q_int - c_em * p_a2 + a_2 * v_p,
+                                  beta)
+        leak_power = q_int * (p_a1 - p_a2) + c_em * (p_a1 * p_a1 + p_a2 * p_a2)
+        f_active = p_a1 * a_1 - p_a2 * a_2
+
+        # supply line
+        q_valve = q_s1 + q_s2
+        dp_s = oil_pressure_rate(x[X_PS], p[P.P_LINE_VOLUME_M3],
+                                 q_pump - q_valve - q_relief - q_drain, beta)
+        q_tank = -(q_t1 + q_t2) + q_relief + q_drain
+
+    # sheave (6.6) in the vessel frame, with Karnopp friction and end stops
+    viscous = p[P.P_VISCOUS_N_S_M] * v_p
+    f_stop, stop_spring_power = end_stop_force(x_p, v_p, p[P.P_HALF_STROKE_M],
+                                               p[P.P_END_STOP_STIFFNESS_N_M],
+                                               p[P.P_END_STOP_DAMPING_N_S_M])
+    others = -m_t * g - 2.0 * f_c + f_passive + f_active - viscous + f_stop - m_t * a_tip
+    f_friction = karnopp_friction(v_p, others, p[P.P_COULOMB_N], p[P.P_STICK_VELOCITY_M_S],
+                                  p[P.P_STICK_DAMPING_N_S_M])
+    dv_p = (others + f_friction) / m_t
+
+    # load (6.4-6.5); cable mass lumped with the load, proportional to L
+    mu = p[P.P_CABLE_MASS_PER_LENGTH_KG_M]
+    m_load = p[P.P_LOAD_MASS_KG] + mu * length
+    weight = (p[P.P_LOAD_DRY_MASS_KG] + mu * length) * g - p[P.P_BUOYANCY_N]
+    drag = morison_drag(p[P.P_DRAG_HALF_RHO_CD_A], v_lo)
+    dv_lo = (f_c - weight - drag) / m_load
+
+    dx[X_XP] = v_p
+    dx[X_VP] = dv_p
+    dx[X_ZLO] = v_lo
+    dx[X_VLO] = dv_lo
+    dx[X_PA1] = dp_a1
+    dx[X_PA2] = dp_a2
+    dx[X_PP1] = dp_p1
+    dx[X_PP2] = dp_p2
+    dx[X_PS] = dp_s
+    dx[X_TENSION] = force_error
+
+    # energy flows [W]
+    f_cylinders = f_passive + f_active - viscous + f_friction + f_stop
+    k_rate = -p[P.P_EA_N] * v_w / (length * length)
+    stretch = max(elongation, 0.0)
+    dx[X_E_PUMP] = p_s * q_pump
+    dx[X_E_VESSEL] = (f_cylinders - f_c) * v_tip
+    dx[X_E_WINCH] = (-f_c * v_w + 0.5 * k_rate * stretch * stretch
+                     + 0.5 * mu * v_w * v_lo * v_lo + mu * v_w * g * z_lo)
+    dx[X_E_THROTTLE] = throttling
+    dx[X_E_BALANCE] = balance_loss
+    dx[X_E_LEAK] = leak_power
+    dx[X_E_VISC] = viscous * v_p
+    dx[X_E_COUL] = -f_friction * v_p
+    dx[X_E_END_STOP] = -f_stop * v_p - stop_spring_power
+    dx[X_E_DRAG] = drag * v_lo
+    dx[X_E_RELIEF] = (p_s - p_t) * q_relief
+    dx[X_E_DRAIN] = (p_s - p_t) * q_drain
+    dx[X_E_TANK] = p_t * q_tank
+
+    aux[A_FC] = f_c
+    aux[A_XV] = x_v
+    aux[A_XD] = x_d
+    aux[A_ALPHA] = alpha
+    aux[A_QRELIEF] = q_relief
+    aux[A_BV_HOLD] = bv_hold
+    aux[A_SPOOL_SAT] = 1.0 if abs(x_v) >= x_v_max else 0.0
+    aux[A_LENGTH] = length
+    aux[A_PAYOUT] = payout
+    aux[A_GAS_VOLUME] = v_g1 if p[P.P_PASSIVE_ENABLED] > 0.0 else 0.0
+    aux[A_END_STOP] = 1.0 if abs(x_p) > p[P.P_HALF_STROKE_M] else 0.0
+
+
+@njit(cache=True)
+def stored_energy(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
+                  out: np.ndarray) -> None:
+    """Stored energies [J] in the order of :data:`STORED_ENERGIES`, filled into ``out``.
+
+    Kinetic: sheave (earth frame, v_p + z_tip') and load; potential: sheave weight and the
+    load's submerged weight (buoyancy included); cable strain 1/2 K_c dL+^2; gas; oil
+    compression in both chambers and the supply line; end-stop contact strain.
+    """
+    g = p[P.P_G]
+    m_t = p[P.P_SHEAVE_MASS_KG]
+    x_p, v_p, z_lo, v_lo = x[X_XP], x[X_VP], x[X_ZLO], x[X_VLO]
+    payout = p[P.P_WINCH_SPEED_M_S] * t
+    length = p[P.P_LENGTH0_M] + payout
+    mu = p[P.P_CABLE_MASS_PER_LENGTH_KG_M]
+    m_load = p[P.P_LOAD_MASS_KG] + mu * length
+    weight = (p[P.P_LOAD_DRY_MASS_KG] + mu * length) * g - p[P.P_BUOYANCY_N]
+    v_s = v_p + v_tip
+    out[0] = 0.5 * m_t * v_s * v_s + 0.5 * m_load * v_lo * v_lo
+    out[1] = m_t * g * (x_p + z_tip) + weight * z_lo
+    elongation = (p[P.P_ELONGATION0_M] + z_tip + 2.0 * (x_p - p[P.P_PISTON0_M]) - z_lo - payout)
+    stretch = max(elongation, 0.0)
+    out[2] = 0.5 * p[P.P_EA_N] / length * stretch * stretch
+    out[3] = 0.0
+    if p[P.P_PASSIVE_ENABLED] > 0.0:
+        kappa = p[P.P_KAPPA]
+        out[3] = (gas_energy(x[X_PP1], p[P.P_VOLUME_P10_M3] + p[P.P_AREA_P1_M2] * x_p, kappa)
+                  + gas_energy(x[X_PP2], p[P.P_VOLUME_P20_M3] - p[P.P_AREA_P2_M2] * x_p, kappa))
+    out[4] = 0.0
+    if p[P.P_ACTIVE_ENABLED] > 0.0:
+        beta = p[P.P_BETA_PA]
+        out[4] = (oil_energy(x[X_PA1], p[P.P_VOLUME_A10_M3] + p[P.P_AREA_A1_M2] * x_p, beta)
+                  + oil_energy(x[X_PA2], p[P.P_VOLUME_A20_M3] - p[P.P_AREA_A2_M2] * x_p, beta)
+                  + oil_energy(x[X_PS], p[P.P_LINE_VOLUME_M3], beta))
+    out[5] = end_stop_energy(x_p, p[P.P_HALF_STROKE_M], p[P.P_END_STOP_STIFFNESS_N_M])

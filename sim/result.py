@@ -1,0 +1,102 @@
+"""The outcome of one nonlinear verification run: time series, events and the energy audit.
+
+``SimulationResult`` is the data object every downstream consumer (metrics, spectra, plots,
+CSV output, the ``hcctrl simulate`` command) reads; see ``/work/notes/sim_contract.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from hcctrl.config import Config
+from hcctrl.controller import ControllerGains
+
+# The channels every result carries, in CSV order (SI units, names say the unit).
+CHANNELS: tuple[str, ...] = (
+    "tip_heave_m", "tip_velocity_m_s", "piston_position_m", "piston_velocity_m_s",
+    "piston_reference_m", "load_position_m", "load_velocity_m_s", "winch_payout_m",
+    "cable_length_m", "cable_force_N", "spool_position_m", "p_a1_Pa", "p_a2_Pa", "p_p1_Pa",
+    "p_p2_Pa", "gas_volume_m3", "supply_pressure_Pa", "swashplate_fraction",
+)
+
+# Event kinds the plant reports (the contract's list).
+EVENT_KINDS: tuple[str, ...] = (
+    "slack", "retension", "end_stop", "cavitation", "spool_saturation", "supply_loss",
+    "balance_valve", "relief_valve", "non_finite", "unstable",
+)
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something noteworthy that happened during a run.
+
+    Attributes
+    ----------
+    time_s : float
+        When it happened [s].
+    kind : str
+        One of :data:`EVENT_KINDS` (downstream code may add its own kinds, e.g. warnings).
+    detail : str
+        Human-readable specifics (peak force, chamber, ...).
+    """
+
+    time_s: float
+    kind: str
+    detail: str
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationResult:
+    """One nonlinear run.
+
+    Attributes
+    ----------
+    time_s : ndarray
+        Output grid at ``sim.output_rate_hz`` from 0 to ``sim.duration_s`` [s] (shorter when the
+        run stopped on a non-finite state, ``completed = False``).
+    series : Mapping[str, ndarray]
+        The channels of :data:`CHANNELS`, each as long as ``time_s``, SI units. Channels of an
+        absent component (passive or active disabled) are constant and finite.
+    events : tuple of Event
+        Rate-limited event log, in time order.
+    energy : Mapping[str, float]
+        Energy audit [J]: integrated flows (``pump``, ``valve_throttling``, ``leakage``, ...)
+        and changes of the stored energies (``gas``, ``cable_strain``, ...); see
+        :mod:`sim.energy`.
+    energy_balance_error : float
+        Relative closure error of the audit, |residual| / sum of |flows|.
+    steps : int
+        Integrator steps taken.
+    wall_time_s : float
+        Wall-clock time of the integration [s].
+    completed : bool
+        False when the run stopped on a non-finite state.
+    static_cable_force_N : float
+        F_c0, the cable force at rest at t = 0 [N].
+    config : Config
+    gains : ControllerGains
+    analysis_start_s : float
+        Start of the analysis window (``sim.transient_s``) [s].
+    integrator : str
+        "fixed" (RK4 fast path) or "reference" (solve_ivp).
+    step_s : float
+        The integration step actually used (fixed path) [s]; it divides the output interval.
+    """
+
+    time_s: np.ndarray
+    series: Mapping[str, np.ndarray]
+    events: tuple[Event, ...]
+    energy: Mapping[str, float]
+    energy_balance_error: float
+    steps: int
+    wall_time_s: float
+    completed: bool
+    static_cable_force_N: float
+    config: Config
+    gains: ControllerGains
+    analysis_start_s: float
+    integrator: str = "fixed"
+    step_s: float = float("nan")
