@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.integrate import simpson
+from scipy.integrate import trapezoid
 from scipy.signal import welch
 
 from hcctrl.config import Config
@@ -34,6 +34,7 @@ from hcctrl.tip_motion import TipMotion
 from hcctrl.waves import WaveComponents, irregular_wave, regular_wave
 
 SPECTRUM_POINTS = 2001  # default grid of tip_heave_spectrum over the realisation band
+WELCH_SEGMENT_S = 200.0  # Welch segment length for logs: resolution 2 pi/200 = 0.03 rad/s
 
 
 def rao_from_config(config: Config) -> RAO:
@@ -165,8 +166,9 @@ class TipHeaveSpectrum:
 
     @property
     def variance_m2(self) -> float:
-        """m0 of the tip heave, the integral of S_tip over the grid [m^2]."""
-        return float(simpson(self.tip_m2s_per_rad, x=self.omega_rad_s))
+        """m0 of the tip heave, the integral of S_tip over the grid [m^2] (trapezoidal rule,
+        which keeps the variance of a Welch estimate exactly)."""
+        return float(trapezoid(self.tip_m2s_per_rad, x=self.omega_rad_s))
 
     @property
     def std_m(self) -> float:
@@ -181,8 +183,8 @@ def tip_heave_spectrum(config: Config, omega_rad_s: np.ndarray | None = None) ->
     ``sea.kind``), by default on ``SPECTRUM_POINTS`` points over the realisation band
     [``sea.omega_min_rad_s``, ``sea.omega_max_rad_s``], the band the simulations contain.
     ``"file"``: estimated from the log at the tip by Welch's method (``scipy.signal.welch``,
-    segments of 256 samples or the whole log, converted to rad/s); ``omega_rad_s`` is then
-    ignored.
+    Hann segments of ``WELCH_SEGMENT_S`` or the whole log if shorter, converted to rad/s);
+    ``omega_rad_s`` is then ignored.
 
     Parameters
     ----------
@@ -207,7 +209,7 @@ def tip_heave_spectrum(config: Config, omega_rad_s: np.ndarray | None = None) ->
         log = _motion_log(config)
         z = log.at_point(config.crane_tip.x_m, config.crane_tip.y_m)
         fs = 1.0 / (log.time_s[1] - log.time_s[0])
-        f, s_f = welch(z, fs=fs, nperseg=min(256, z.size))
+        f, s_f = welch(z, fs=fs, nperseg=min(int(round(WELCH_SEGMENT_S * fs)), z.size))
         return TipHeaveSpectrum(2.0 * math.pi * f, None, s_f / (2.0 * math.pi))
     w = (np.linspace(sea.omega_min_rad_s, sea.omega_max_rad_s, SPECTRUM_POINTS)
          if omega_rad_s is None else np.asarray(omega_rad_s, dtype=float))

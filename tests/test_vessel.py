@@ -126,3 +126,65 @@ def test_rao_table_range_error_names_the_field(tmp_path):
         crane_tip_motion(c)
     assert err.value.field == "vessel.rao"
     assert "sea.omega_max_rad_s" in str(err.value) and "0.3-2 rad/s" in str(err.value)
+
+
+# --- replayed motion logs (vessel.motion = "file") -----------------------------------------
+
+
+def _log(tmp_path, text: str, name: str = "log.csv") -> str:
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def _file_config(path: str, **overrides):
+    return BASE.replace(**{"vessel.motion": "file", "vessel.file": path, "sim.duration_s": 100.0,
+                           "sim.transient_s": 30.0, "sim.ramp_s": 10.0, **overrides})
+
+
+def _uniform_log(tmp_path, step=0.5, duration=120.0) -> tuple[str, np.ndarray]:
+    t = np.arange(0.0, duration + step / 2, step)
+    heave, roll, pitch = np.sin(0.7 * t), 0.01 * np.cos(0.5 * t), 0.02 * np.sin(0.9 * t)
+    rows = "\n".join(f"{a},{b},{c},{d}" for a, b, c, d in zip(t + 1000.0, heave, roll, pitch))
+    return _log(tmp_path, "# a test log\ntime_s,heave_m,roll_rad,pitch_rad\n" + rows), t
+
+
+def test_file_motion_is_heave_plus_y_roll_minus_x_pitch(tmp_path):
+    path, t = _uniform_log(tmp_path)
+    tip = crane_tip_motion(_file_config(path, **{"crane_tip.x_m": 20.0, "crane_tip.y_m": -6.0}))
+    assert tip.is_sampled
+    np.testing.assert_allclose(tip.time_s, t)  # shifted to start at 0
+    expected = np.sin(0.7 * t) - 6.0 * 0.01 * np.cos(0.5 * t) - 20.0 * 0.02 * np.sin(0.9 * t)
+    np.testing.assert_allclose(tip.heave_m, expected, atol=1e-12)
+
+
+def test_uneven_log_is_resampled_to_its_median_step(tmp_path):
+    t = np.cumsum(np.r_[0.0, np.tile([0.4, 0.6], 150)])  # median step 0.5 (0.4/0.6 alternate)
+    rows = "\n".join(f"{a},{2.0 * a}" for a in t)
+    tip = crane_tip_motion(_file_config(_log(tmp_path, "time_s,heave_m\n" + rows)))
+    np.testing.assert_allclose(np.diff(tip.time_s), 0.5)
+    np.testing.assert_allclose(tip.heave_m, 2.0 * tip.time_s, atol=1e-9)  # linear is exact
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("time_s,roll_rad\n0,0\n1,0\n2,0\n3,0\n", "missing column(s) heave_m"),
+    ("time_s,heave_m\n0,0\n1,0\n1,0\n2,0\n3,0\n", "strictly increasing"),
+    ("time_s,heave_m\n0,0\n1,0\n2,0\n10,0\n11,0\n", "no gaps"),
+    ("time_s,heave_m\n0,0\n1,x\n2,0\n3,0\n", "expected numbers"),
+    ("time_s,heave_m\n0,0\n1,0\n2,0\n3,0\n", "at least sim.duration_s"),
+])
+def test_bad_log_errors_name_the_field(tmp_path, text, fragment):
+    path = _log(tmp_path, text)
+    with pytest.raises(ConfigError) as err:
+        crane_tip_motion(_file_config(path))
+    assert err.value.field == "vessel.file"
+    assert fragment in str(err.value)
+
+
+def test_log_spectrum_by_welch_keeps_the_variance(tmp_path):
+    """Parseval: the integral of the Welch estimate ~ the log's variance."""
+    path, _ = _uniform_log(tmp_path, step=0.25, duration=2000.0)
+    c = _file_config(path, **{"crane_tip.x_m": 10.0})
+    spec = tip_heave_spectrum(c)
+    assert spec.wave_m2s_per_rad is None
+    assert spec.variance_m2 == pytest.approx(np.var(crane_tip_motion(c).heave_m), rel=0.05)
