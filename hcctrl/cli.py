@@ -19,6 +19,11 @@ from hcctrl.errors import ConfigError
 COMMANDS: dict[str, str] = {
     "config": "hcctrl.commands.config",
     "sea": "hcctrl.commands.sea",
+    "design": "hcctrl.commands.design",
+    "bode": "hcctrl.commands.bode",
+    "nyquist": "hcctrl.commands.nyquist",
+    "rlocus": "hcctrl.commands.rlocus",
+    "resonance": "hcctrl.commands.resonance",
 }
 
 EXIT_USAGE = 2

@@ -1,0 +1,117 @@
+"""``hcctrl design``: the linear design of the configured system (thesis 6.1, 6.5-6.8)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+
+from analysis.design import DesignReport, design
+from analysis.tension_feedback import tension_gain_schedule
+from hcctrl.config import Config
+
+HELP = ("linear design: dimensioning and checks, servo linearisation, P-loop limits and "
+        "margins, predicted attenuation, tension feedback, resonance lengths")
+EXAMPLE = "hcctrl design --set cable.length_m=1000 --json"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print machine-readable JSON")
+    parser.add_argument("--schedule", action="store_true",
+                        help="add the tension-gain schedule over 10-3000 m (slower, ~3 s)")
+
+
+def _schedule_rows(report: DesignReport) -> list[dict]:
+    sched = tension_gain_schedule(report.config, report.servo, report.gains.kp,
+                                  proportional_gain=report.gains.tension_proportional_gain)
+    return [{"length_m": p.length_m, "omega_c_rad_s": p.omega_c_rad_s,
+             "tension_integral_gain_lower_limit": p.integral_gain_lower_limit,
+             "tension_integral_gain_limit": p.integral_gain_upper_limit,
+             "tension_integral_gain_recommended": p.integral_gain_recommended,
+             "cable_mode_damping_ratio_p_only": p.mode_damping_p_only,
+             "cable_mode_damping_ratio_recommended": p.mode_damping_recommended}
+            for p in sched.points]
+
+
+def _text(d: dict, schedule: list[dict] | None) -> str:
+    def row(label: str, value: float, unit: str = "") -> str:
+        return f"  {label:<44s} {value:>12.5g} {unit}"
+
+    lines = ["Static dimensioning (6.17-6.24)",
+             row("piston area A_p", d["piston_area_m2"], "m2"),
+             row("Q_max", d["q_max_m3_s"], "m3/s"),
+             row("A_v,max", d["valve_area_max_m2"], "m2"),
+             row("flow area coefficient b", d["flow_area_coefficient_m"], "m"),
+             "  checks (required <= available):"]
+    for c in d["dimensioning_checks"]:
+        lines.append(f"    {c['name']:<26s} {c['required']:>12.4g} <= {c['available']:<12.4g} "
+                     f"{'ok' if c['ok'] else 'FAILS'}")
+    op = d["operating_point"]
+    lines += [f"Servo linearisation (6.29-6.35) at {op['description']}",
+              row("K_q", d["K_q_m2_s"], "m2/s"), row("K_c", d["K_c_m3_s_Pa"], "m3/(s Pa)"),
+              row("K_ce", d["K_ce_m3_s_Pa"], "m3/(s Pa)"),
+              row("omega_h", d["omega_h_rad_s"], "rad/s"), row("zeta_h", d["zeta_h"]),
+              row("omega_t", d["omega_t_rad_s"], "rad/s"),
+              "Proportional position control (6.36-6.37)",
+              row("K_p (configured)", d["K_p"], "m/m"), row("K_p at 6 dB (6.37)", d["K_p_6dB"], "m/m"),
+              row("K_p limit (6.36)", d["K_p_limit"], "m/m"),
+              row("K_p limit from closed-loop poles", d["K_p_limit_from_poles"], "m/m"),
+              row("gain margin", d["gain_margin_dB"], "dB"),
+              row("phase margin", d["phase_margin_deg"], "deg"),
+              row("phase crossover", d["phase_crossover_rad_s"], "rad/s"),
+              row("gain crossover", d["gain_crossover_rad_s"], "rad/s"),
+              row("closed-loop bandwidth (-3 dB)", d["closed_loop_bandwidth_rad_s"], "rad/s"),
+              "  closed-loop poles [rad/s]: " + ", ".join(
+                  f"{re:.4g}{im:+.4g}j" for re, im in d["closed_loop_poles"]),
+              f"Load transmissibility at L = {d['cable_length_m']:g} m",
+              row("predicted attenuation, regular 1-|T(jw)|", d["predicted_attenuation_regular"]),
+              row("predicted attenuation, irregular 1-sigma ratio",
+                  d["predicted_attenuation_irregular"]),
+              row("cable-load mode damping ratio", d["cable_mode_damping_ratio"]),
+              row("  ... with P control only", d["cable_mode_damping_ratio_p_only"])]
+    if d["cable_mode_damping_ratio"] < 0:
+        lines.append("  WARNING: the cable-load mode is unstable in the linear model "
+                     "(negative damping): it will be excited; add tension feedback.")
+    lines += ["Cable-tension feedback (6.7), x_d -= K_I int(F_c - F_c0) dt",
+              row("K_I lower stability limit", d["tension_integral_gain_lower_limit"], "m/(N s)"),
+              row("K_I upper stability limit", d["tension_integral_gain_limit"], "m/(N s)"),
+              row("K_I recommended", d["tension_integral_gain_recommended"], "m/(N s)"),
+              "Resonance (6.3), cable mass ignored",
+              row("modal frequency (2.8)", d["modal_frequency_rad_s"], "rad/s"),
+              row("resonance length, regular waves", d["resonance_length_regular_m"], "m"),
+              row("resonance length, modal frequency", d["resonance_length_modal_m"], "m"),
+              f"  lengths with omega_c in the half-power wave band: "
+              f"{d['resonance_band_m'][0]:.0f}-{d['resonance_band_m'][1]:.0f} m"]
+    if schedule:
+        lines.append("Tension-gain schedule [m/(N s)]: length, lower, upper, recommended, "
+                     "zeta P-only, zeta recommended")
+        for r in schedule:
+            lines.append(f"  {r['length_m']:>6.0f} m  {r['tension_integral_gain_lower_limit']:9.3g} "
+                         f"{r['tension_integral_gain_limit']:9.3g} "
+                         f"{r['tension_integral_gain_recommended']:9.3g} "
+                         f"{r['cable_mode_damping_ratio_p_only']:8.4f} "
+                         f"{r['cable_mode_damping_ratio_recommended']:6.3f}")
+    return "\n".join(lines)
+
+
+def _finite(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite(v) for v in value]
+    return value
+
+
+def run(args: argparse.Namespace, config: Config) -> int:
+    report = design(config)
+    data = report.to_json_dict()
+    schedule = _schedule_rows(report) if args.schedule else None
+    if args.json:
+        if schedule is not None:
+            data["tension_gain_schedule"] = schedule
+        print(json.dumps(_finite(data), indent=2))
+    else:
+        print(_text(data, schedule))
+    return 0
