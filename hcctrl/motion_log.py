@@ -81,7 +81,8 @@ def read_motion_log(path: str | Path, field: str = FIELD) -> MotionLog:
     except OSError as exc:
         raise ConfigError(field, str(path), f"expected a readable CSV motion log ({exc.strerror})")
     if not rows:
-        raise ConfigError(field, str(path), "expected a header row time_s,heave_m[,roll_rad,pitch_rad]")
+        raise ConfigError(field, str(path),
+                          "expected a header row time_s,heave_m[,roll_rad,pitch_rad]")
     header = [h.strip() for h in rows[0]]
     missing = [c for c in REQUIRED if c not in header]
     if missing:

@@ -1,4 +1,5 @@
-"""RAO tables, their import conventions, and the closed-form RAO of Jensen, Mansour & Olsen (2004)."""
+"""RAO tables, their import conventions, and the closed-form RAO of Jensen, Mansour & Olsen
+(2004)."""
 
 from __future__ import annotations
 
@@ -36,7 +37,8 @@ def _assert_same(a: RAOTable, b: RAOTable) -> None:
         np.testing.assert_allclose(getattr(a, dof), getattr(b, dof), rtol=1e-10, atol=1e-14)
 
 
-CONVENTIONS = [dict(zip(CSV_SETTINGS, combo)) for combo in itertools.product(*CSV_SETTINGS.values())]
+CONVENTIONS = [dict(zip(CSV_SETTINGS, combo))
+               for combo in itertools.product(*CSV_SETTINGS.values())]
 
 
 @pytest.mark.parametrize("conventions", CONVENTIONS,

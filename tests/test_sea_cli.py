@@ -1,4 +1,5 @@
-"""``hcctrl sea``: sea-state statistics by integration (2.3)-(2.5), (2.8) and the crane-tip heave."""
+"""``hcctrl sea``: sea-state statistics by integration (2.3)-(2.5), (2.8), and the crane-tip
+heave."""
 
 from __future__ import annotations
 
@@ -56,7 +57,8 @@ def test_spectrum_csv_integrates_to_the_reported_m0(tmp_path, capsys):
 
 
 def test_prescribed_heave_std_is_amplitude_over_sqrt2(capsys):
-    out = _json(capsys, "--set", "vessel.motion=prescribed", "--set", "vessel.heave_amplitude_m=1.5")
+    out = _json(capsys, "--set", "vessel.motion=prescribed",
+                "--set", "vessel.heave_amplitude_m=1.5")
     assert out["tip_heave_std_m"] == pytest.approx(1.5 / math.sqrt(2))
     assert out["tip_heave_std_spectrum_m"] is None
 

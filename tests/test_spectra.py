@@ -56,7 +56,8 @@ def test_mpm_is_pm_with_the_modal_frequency_as_peak():
 
 def test_jonswap_with_gamma_one_is_pierson_moskowitz():
     w = np.linspace(0.2, 3.0, 40)
-    np.testing.assert_allclose(Jonswap(3.0, 9.0, 1.0).density(w), PiersonMoskowitz(3.0, 9.0).density(w))
+    np.testing.assert_allclose(Jonswap(3.0, 9.0, 1.0).density(w),
+                               PiersonMoskowitz(3.0, 9.0).density(w))
 
 
 def test_jonswap_peak_enhancement_is_gamma_times_normalisation_at_the_peak():
