@@ -1,47 +1,53 @@
-"""Sea-state inputs of the linear analysis: the modal wave frequency and the crane-tip spectrum.
+"""Sea-state inputs of the linear analysis, taken from the core sea-state and vessel modules.
 
-TEMPORARY: the sea-state engineer's ``hcctrl.spectra`` / ``hcctrl.vessel`` have not landed
-yet. Until they do, this module computes the MPM modal frequency (2.8) from the config and
-uses the wave-elevation spectrum (2.6)-(2.7) as the crane-tip heave spectrum (RAO = 1). Every
-caller goes through these three functions, so switching to the core modules happens here only.
+* the modal frequency w0 (2.8): the maximum of the configured wave spectrum on its grid
+  (:func:`hcctrl.sea_state.peak_frequency`), 0.808 rad/s for the baseline MPM sea;
+* the crane-tip heave spectrum S_tip = |H_tip|^2 S (3.10) from
+  :func:`hcctrl.vessel.tip_heave_spectrum`; with ``vessel.motion = "prescribed"`` (no RAO)
+  the wave spectrum itself is used (RAO = 1);
+* the regular-wave tip amplitude: the prescribed heave, or sea.amplitude_m |H_tip(2 pi/T)|.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from hcctrl.config import Config
-
-
-def _mpm_coefficients(config: Config) -> tuple[float, float]:
-    """A and B of (2.7) (TEMPORARY, see the module docstring)."""
-    t1 = config.sea.t1_s
-    return 172.53 * config.sea.hs_m ** 2 / t1 ** 4, 689.97 / t1 ** 4
+from hcctrl.sea_state import integration_grid, peak_frequency
+from hcctrl.spectra import spectrum_from_config
+from hcctrl.vessel import tip_heave_spectrum as vessel_tip_heave_spectrum
+from hcctrl.vessel import tip_transfer_function
 
 
 def modal_frequency(config: Config) -> float:
-    """Modal frequency of the configured wave spectrum, w0 = (4B/5)^(1/4) (2.8) [rad/s]."""
-    _, b = _mpm_coefficients(config)
-    return (4.0 * b / 5.0) ** 0.25
+    """Modal frequency of the configured wave spectrum (2.8) [rad/s]."""
+    spectrum = spectrum_from_config(config.sea)
+    grid = integration_grid(spectrum)
+    return peak_frequency(grid, spectrum.density(grid))
 
 
 def tip_heave_spectrum(config: Config) -> tuple[np.ndarray, np.ndarray]:
-    """Crane-tip heave spectrum on [sea.omega_min_rad_s, sea.omega_max_rad_s].
+    """Crane-tip heave spectrum (3.10) over the realisation band.
 
     Returns
     -------
     omega_rad_s : ndarray
-        Uniform frequency grid [rad/s].
+        Frequency grid [rad/s].
     density : ndarray
         S_tip(w) [m^2 s/rad].
     """
-    a, b = _mpm_coefficients(config)
-    w = np.linspace(config.sea.omega_min_rad_s, config.sea.omega_max_rad_s, 2001)
-    return w, a * w ** -5 * np.exp(-b * w ** -4)  # (2.6)
+    if config.vessel.motion == "prescribed":
+        w = np.linspace(config.sea.omega_min_rad_s, config.sea.omega_max_rad_s, 2001)
+        return w, spectrum_from_config(config.sea).density(w)
+    spec = vessel_tip_heave_spectrum(config)
+    return spec.omega_rad_s, spec.tip_m2s_per_rad
 
 
 def regular_tip_amplitude(config: Config) -> float:
     """Crane-tip heave amplitude in regular waves of period ``sea.period_s`` [m]."""
     if config.vessel.motion == "prescribed":
         return config.vessel.heave_amplitude_m
-    return config.sea.amplitude_m
+    w = 2.0 * math.pi / config.sea.period_s
+    return config.sea.amplitude_m * float(np.abs(np.ravel(tip_transfer_function(config, [w]))[0]))
