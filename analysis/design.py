@@ -14,7 +14,8 @@ from analysis.lift import cable_load_mode, damping_ratio, lift_system
 from analysis.loop import (ProportionalLoop, proportional_gain_for_margin, proportional_gain_limit,
                            proportional_loop, stability_limit_from_poles)
 from analysis.resonance import ResonanceMap, resonance_map
-from analysis.sea_inputs import modal_frequency, regular_tip_amplitude, tip_heave_spectrum
+from analysis.sea_inputs import (modal_frequency, regular_tip_amplitude, tip_heave_spectrum,
+                                 wave_spectrum)
 from analysis.servo import (ServoLinearization, ServoTransferFunctions, linearize_servo,
                             servo_transfer_functions)
 from analysis.tension_feedback import TensionGainPoint, tension_design_at
@@ -172,6 +173,6 @@ def design(config: Config) -> DesignReport:
         K_p_limit=proportional_gain_limit(lin), K_p_limit_from_poles=stability_limit_from_poles(lin),
         loop=proportional_loop(lin, gains.kp), regular=regular, irregular=irregular,
         cable_mode_pole=mode, tension=tension,
-        resonance=resonance_map(config, modal_frequency(config), w_tip, s_tip),
+        resonance=resonance_map(config, modal_frequency(config), *wave_spectrum(config)),
         tip_omega_rad_s=w_tip, tip_density=s_tip)
 

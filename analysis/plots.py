@@ -114,7 +114,7 @@ def plot_resonance(report: DesignReport, ax: Axes | None = None) -> Figure:
         ax.loglog(m.lengths_m, m.omega_c_with_cable_mass_rad_s, color="C1",
                   label=r"$\omega_c(L)$ with cable mass")
     ax.axhspan(*m.band_rad_s, color="C2", alpha=0.2,
-               label=f"half-power band of the tip spectrum {m.band_rad_s[0]:.2f}-"
+               label=f"half-power band of the wave spectrum {m.band_rad_s[0]:.2f}-"
                      f"{m.band_rad_s[1]:.2f} rad/s")
     ax.axhline(m.regular_omega_rad_s, color="C3", ls="--",
                label=f"regular T = {report.config.sea.period_s:g} s: L = "

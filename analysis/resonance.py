@@ -3,7 +3,7 @@
 w_c(L) = sqrt(K_c / M), K_c = EA/L, M = M_lo + A_lo (+ M_c(L) = mu L, (6.3)). Resonance
 lengths solve w_c(L) = w: without cable mass L = EA/(M w^2); with it the positive root of
 mu w^2 L^2 + M w^2 L - EA = 0. The energetic band of the sea is the half-power band of the
-crane-tip spectrum, S_tip(w) >= S_max/2; the lengths whose w_c lies in it form the resonance band.
+wave spectrum, S_tip(w) >= S_max/2; the lengths whose w_c lies in it form the resonance band.
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ class ResonanceMap:
     modal_omega_rad_s : float
         Modal frequency of the spectrum (2.8) [rad/s].
     band_rad_s : tuple of float
-        Half-power band of the crane-tip spectrum [rad/s].
+        Half-power band of the wave spectrum [rad/s].
     resonance_length_regular_m, resonance_length_modal_m : float
         L at w_c = regular and modal frequency, cable mass ignored as in the thesis [m].
     resonance_length_regular_with_cable_mass_m, resonance_length_modal_with_cable_mass_m : float
@@ -82,8 +82,8 @@ class ResonanceMap:
     resonance_band_m: tuple[float, float]
 
 
-def resonance_map(config: Config, modal_omega_rad_s: float, tip_omega_rad_s: np.ndarray,
-                  tip_density: np.ndarray, lengths_m: np.ndarray | None = None) -> ResonanceMap:
+def resonance_map(config: Config, modal_omega_rad_s: float, wave_omega_rad_s: np.ndarray,
+                  wave_density: np.ndarray, lengths_m: np.ndarray | None = None) -> ResonanceMap:
     """Resonance lengths and the band of lengths where w_c meets the energetic waves.
 
     Parameters
@@ -91,14 +91,14 @@ def resonance_map(config: Config, modal_omega_rad_s: float, tip_omega_rad_s: np.
     config : Config
     modal_omega_rad_s : float
         Modal frequency of the wave spectrum (2.8) [rad/s].
-    tip_omega_rad_s, tip_density : ndarray
-        Crane-tip heave spectrum [rad/s], [m^2 s/rad].
+    wave_omega_rad_s, wave_density : ndarray
+        Wave spectrum [rad/s], [m^2 s/rad].
     lengths_m : ndarray, optional
         Lengths for the w_c(L) curves; default 10 to 5000 m, log-spaced.
     """
     lengths = np.geomspace(10.0, 5000.0, 400) if lengths_m is None else np.asarray(lengths_m)
     w_reg = 2.0 * math.pi / config.sea.period_s
-    band = energetic_band(tip_omega_rad_s, tip_density)
+    band = energetic_band(wave_omega_rad_s, wave_density)
     return ResonanceMap(
         lengths_m=lengths,
         omega_c_rad_s=cable_natural_frequency(config, lengths, include_cable_mass=False),

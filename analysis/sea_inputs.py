@@ -39,8 +39,7 @@ def tip_heave_spectrum(config: Config) -> tuple[np.ndarray, np.ndarray]:
         S_tip(w) [m^2 s/rad].
     """
     if config.vessel.motion == "prescribed":
-        w = np.linspace(config.sea.omega_min_rad_s, config.sea.omega_max_rad_s, 2001)
-        return w, spectrum_from_config(config.sea).density(w)
+        return wave_spectrum(config)
     spec = vessel_tip_heave_spectrum(config)
     return spec.omega_rad_s, spec.tip_m2s_per_rad
 
@@ -51,3 +50,17 @@ def regular_tip_amplitude(config: Config) -> float:
         return config.vessel.heave_amplitude_m
     w = 2.0 * math.pi / config.sea.period_s
     return config.sea.amplitude_m * float(np.abs(np.ravel(tip_transfer_function(config, [w]))[0]))
+
+
+def wave_spectrum(config: Config) -> tuple[np.ndarray, np.ndarray]:
+    """Wave-elevation spectrum S(w) of the configured sea over the realisation band.
+
+    Returns
+    -------
+    omega_rad_s : ndarray
+        Frequency grid [rad/s].
+    density : ndarray
+        S(w) [m^2 s/rad].
+    """
+    w = np.linspace(config.sea.omega_min_rad_s, config.sea.omega_max_rad_s, 2001)
+    return w, spectrum_from_config(config.sea).density(w)
