@@ -6,7 +6,11 @@ right-hand side (:mod:`sim.plant`) with a fixed-step and a solve_ivp integrator
 (:mod:`sim.integrate`).
 """
 
-from sim.result import CHANNELS, EVENT_KINDS, Event, SimulationResult
-from sim.run import run_simulation
+from sim.jit_cache import ensure_fresh
+
+ensure_fresh()  # before any compiled function is loaded from numba's cache
+
+from sim.result import CHANNELS  # noqa: E402, EVENT_KINDS, Event, SimulationResult
+from sim.run import run_simulation  # noqa: E402
 
 __all__ = ["CHANNELS", "EVENT_KINDS", "Event", "SimulationResult", "run_simulation"]

@@ -4,18 +4,21 @@ Every power flow of the plant is integrated as a state (:data:`sim.plant.ENERGY_
 supplied - ``pump`` (p_s q_pump), ``vessel_work`` (forces on the moving cylinder base and the
 vessel-fixed cable sheaves times the tip velocity), ``winch_work`` (payout against the tension
 plus the explicit time variation of the stored energies as L grows: K_c = EA/L, lumped cable
-mass); dissipated or leaving - servo-valve throttling, balance valve, leakage, viscous and
+mass), ``oil_compressibility_model`` (below); dissipated or leaving - servo-valve throttling, balance valve, leakage, viscous and
 Coulomb friction, end-stop contact damping, drag, relief valve, the loss-of-supply drain and
 the power carried back to a pressurised tank. The stored energies (:func:`sim.plant.
 stored_energy`) are evaluated at the start and the end. The closure residual
 
     residual = dE_stored - (supplied - dissipated)
 
-is exact up to the integration error and one modelling term: the constant-bulk-modulus chamber
-equations (6.25)-(6.26) are not exactly energy-conserving for a moving piston (the oil
-compression energy V p^2 / 2 beta changes by p^2 V' / 2 beta more than the boundary work); this
-is of order p / 2 beta of the active cylinder's mechanical power. The relative error is
-|residual| / max(sum of |integrated flows|, 1 J).
+then measures the integration error and the consistency of the bookkeeping. One supplied term
+is a property of the model, not of a component: the constant-bulk-modulus chamber equations
+(6.25)-(6.26) are not energy-conserving for a moving piston (the oil compression energy
+V p^2 / 2 beta changes by p^2 V' / 2 beta more than the boundary work the oil does on the
+piston); it is booked in closed form as ``oil_compressibility_model`` (order p / 2 beta, ~1-4 %,
+of the active cylinder's mechanical power, and mostly reactive) so that it is visible instead
+of hidden in the residual. The relative error is |residual| / max(sum of |integrated flows|,
+1 J).
 """
 
 from __future__ import annotations

@@ -30,14 +30,14 @@ from sim.components.valve import balance_valve_holding, chamber_port_flow, orifi
 # --- state indices -------------------------------------------------------------------------
 X_XP, X_VP, X_ZLO, X_VLO, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION = range(10)
 ENERGY_FLOWS: tuple[str, ...] = (
-    "pump", "vessel_work", "winch_work",  # supplied to the system
+    "pump", "vessel_work", "winch_work", "oil_compressibility_model",  # supplied
     "valve_throttling", "balance_valve", "leakage", "friction_viscous", "friction_coulomb",
     "end_stop", "drag", "relief", "supply_drain", "tank_return",  # leaving it
 )
-N_SUPPLIED = 3
+N_SUPPLIED = 4
 X_E0 = 10  # first energy integrator
-(X_E_PUMP, X_E_VESSEL, X_E_WINCH, X_E_THROTTLE, X_E_BALANCE, X_E_LEAK, X_E_VISC, X_E_COUL,
- X_E_END_STOP, X_E_DRAG, X_E_RELIEF, X_E_DRAIN, X_E_TANK) = range(X_E0, X_E0 + 13)
+(X_E_PUMP, X_E_VESSEL, X_E_WINCH, X_E_MODEL, X_E_THROTTLE, X_E_BALANCE, X_E_LEAK, X_E_VISC,
+ X_E_COUL, X_E_END_STOP, X_E_DRAG, X_E_RELIEF, X_E_DRAIN, X_E_TANK) = range(X_E0, X_E0 + 14)
 N_STATE = X_E0 + len(ENERGY_FLOWS)
 
 # --- auxiliary outputs ---------------------------------------------------------------------
@@ -117,6 +117,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     leak_power = 0.0
     q_tank = 0.0
     bv_hold = 0.0
+    model_power = 0.0
     if p[P.P_ACTIVE_ENABLED] > 0.0:
         alpha = swashplate_fraction(p_s, p[P.P_SUPPLY_REFERENCE_PA],
                                     p[P.P_SWASHPLATE_GAIN_PER_PA], lost)
@@ -155,6 +156,9 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
                                   beta)
         leak_power = q_int * (p_a1 - p_a2) + c_em * (p_a1 * p_a1 + p_a2 * p_a2)
         f_active = p_a1 * a_1 - p_a2 * a_2
+        # (6.25)-(6.26) with constant beta store V p^2/2beta but exchange only -p V' with the
+        # piston: the model itself creates p^2 V'/2beta (order p/2beta of the piston power)
+        model_power = (p_a1 * p_a1 * a_1 - p_a2 * p_a2 * a_2) * v_p / (2.0 * beta)
 
         # supply line
         q_valve = q_s1 + q_s2
@@ -198,6 +202,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     dx[X_E_VESSEL] = (f_cylinders - f_c) * v_tip
     dx[X_E_WINCH] = (-f_c * v_w + 0.5 * k_rate * stretch * stretch
                      + 0.5 * mu * v_w * v_lo * v_lo + mu * v_w * g * z_lo)
+    dx[X_E_MODEL] = model_power
     dx[X_E_THROTTLE] = throttling
     dx[X_E_BALANCE] = balance_loss
     dx[X_E_LEAK] = leak_power
