@@ -16,6 +16,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from analysis.design import DesignReport
+from analysis.tension_feedback import TensionSchedule
 
 
 def _new_axes(n: int = 1):
@@ -136,3 +137,26 @@ def plot_resonance(report: DesignReport, ax: Axes | None = None) -> Figure:
 
 FIGURES = {"bode": plot_bode, "nyquist": plot_nyquist, "rlocus": plot_root_locus,
            "resonance": plot_resonance}
+
+
+def plot_tension_schedule(schedule: TensionSchedule, ax: Axes | None = None) -> Figure:
+    """Integral tension-gain schedule over cable length: stability limits and recommendation."""
+    ax = _new_axes()[1][0] if ax is None else ax
+    lengths = np.array([p.length_m for p in schedule.points])
+    lower = np.array([p.integral_gain_lower_limit for p in schedule.points])
+    upper = np.array([p.integral_gain_upper_limit for p in schedule.points])
+    rec = np.array([p.integral_gain_recommended for p in schedule.points])
+    ax.fill_between(lengths, np.maximum(lower, 1e-12), upper, color="C2", alpha=0.15,
+                    label="stable $K_I$ (closed-loop poles)")
+    ax.loglog(lengths, upper, "C3-", label="upper stability limit")
+    if np.any(lower > 0):
+        ax.loglog(lengths, np.where(lower > 0, lower, np.nan), "C1-",
+                  label="lower stability limit (P alone unstable)")
+    ax.loglog(lengths, rec, "C0o-",
+              label=f"recommended (cable-load mode ζ → {schedule.target_damping:.2f})")
+    ax.set_xlabel("cable length L [m]")
+    ax.set_ylabel("$K_I$ [m/(N s)]")
+    ax.set_title(f"Cable-tension feedback schedule, $K_P$ = {schedule.proportional_gain:g} m/N")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return ax.figure
