@@ -89,6 +89,9 @@ class PlantParameters:
     kp: float
     tension_integral_gain: float
     tension_proportional_gain: float
+    spool_offset_m: float  # added to the controller output (linearisation input), 0 in runs
+    sheave_force_N: float  # external force on the sheave, up + (linearisation input), 0 in runs
+    cable_held: float  # 1: the sheave sees the static cable force (linearisation), 0 in runs
     # input and reporting
     ramp_s: float
     unstable_force_N: float
@@ -206,6 +209,9 @@ def plant_parameters(config: Config, gains: ControllerGains) -> PlantParameters:
         kp=gains.kp,
         tension_integral_gain=gains.tension_integral_gain,
         tension_proportional_gain=gains.tension_proportional_gain,
+        spool_offset_m=0.0,
+        sheave_force_N=0.0,
+        cable_held=0.0,
         ramp_s=sim.ramp_s,
         unstable_force_N=sim.unstable_force_ratio * f_c0,
         event_interval_s=sim.event_interval_s,

@@ -87,7 +87,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     x_d = piston_reference(z_tip, force_error, x[X_TENSION], p[P.P_TENSION_INTEGRAL_GAIN],
                            p[P.P_TENSION_PROPORTIONAL_GAIN])
     x_v_max = p[P.P_SPOOL_MAX_M]
-    x_v = spool_command(p[P.P_KP], x_d, x_p, x_v_max)
+    x_v = spool_command(p[P.P_KP], x_d, x_p, x_v_max, p[P.P_SPOOL_OFFSET_M])
 
     # passive gas cylinder (6.14-6.16)
     f_passive = 0.0
@@ -171,7 +171,9 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     f_stop, stop_spring_power = end_stop_force(x_p, v_p, p[P.P_HALF_STROKE_M],
                                                p[P.P_END_STOP_STIFFNESS_N_M],
                                                p[P.P_END_STOP_DAMPING_N_S_M])
-    others = -m_t * g - 2.0 * f_c + f_passive + f_active - viscous + f_stop - m_t * a_tip
+    f_c_sheave = p[P.P_STATIC_CABLE_FORCE_N] if p[P.P_CABLE_HELD] > 0.0 else f_c
+    others = (-m_t * g - 2.0 * f_c_sheave + f_passive + f_active - viscous + f_stop
+              - m_t * a_tip + p[P.P_SHEAVE_FORCE_N])
     f_friction = karnopp_friction(v_p, others, p[P.P_COULOMB_N], p[P.P_STICK_VELOCITY_M_S],
                                   p[P.P_STICK_DAMPING_N_S_M])
     dv_p = (others + f_friction) / m_t

@@ -20,6 +20,8 @@ def piston_reference(tip_heave_m: float, force_error_N: float, force_error_integ
 
 
 @njit(cache=True)
-def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: float) -> float:
-    """x_v = K_p (x_d - x_p), saturated at +-x_v,max [m]."""
-    return min(max(kp * (reference_m - piston_m), -spool_max_m), spool_max_m)
+def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: float,
+                  offset_m: float) -> float:
+    """x_v = K_p (x_d - x_p) + offset, saturated at +-x_v,max [m] (offset: an open-loop spool
+    input for linearisation, 0 in runs)."""
+    return min(max(kp * (reference_m - piston_m) + offset_m, -spool_max_m), spool_max_m)
