@@ -10,7 +10,11 @@ Stability judgement (``stable``). A run is judged unstable when any of these hol
 * the cable went slack inside the analysis window (slack / snap loads: the tension-only cable
   has left its linear operating range, fig. 6.15);
 * the cable-force oscillation grows: the standard deviation of F_c - F_c0 over the last third of
-  the analysis window exceeds :data:`GROWTH_LIMIT` times that over the first third (fig. 6.20).
+  the analysis window exceeds :data:`GROWTH_LIMIT` times that over the first third, or
+  :data:`MODE_GROWTH_LIMIT` times while the cable-load mode is excited (below) — a resonating
+  mode that is still building up (fig. 6.15, 6.20). The plain limit is loose because the
+  cable-force variance of an irregular sea fluctuates between thirds of a short window
+  (x1.6 measured on a stable 500 m run, 120 s window).
 
 Excited cable-load mode (warning event ``"cable_load_mode"``, fig. 6.13 / 6.15): the band
 omega_c / r .. omega_c * r around omega_c = sqrt(K_c / M) carries more than
@@ -37,6 +41,7 @@ if TYPE_CHECKING:
 
 BAR = 1.0e5  # Pa per bar
 GROWTH_LIMIT = 2.0  # cable-force std, last third over first third of the window
+MODE_GROWTH_LIMIT = 1.25  # the same, while the cable-load mode is excited
 MODE_SHARE_LIMIT = 0.5  # share of the load-velocity variance in the cable-load band
 MODE_VELOCITY_RATIO = 0.05  # band RMS load velocity / RMS tip velocity
 
@@ -203,12 +208,14 @@ def compute_metrics(result: SimulationResult) -> Metrics:
     if slack_fraction > 0.0:
         reasons.append(f"the cable is slack {100 * slack_fraction:.1f} % of the analysis window")
     t_end = float(t[-1]) if t.size else result.analysis_start_s
-    if growth > GROWTH_LIMIT:
+    mode_excited = share > MODE_SHARE_LIMIT and velocity_ratio > MODE_VELOCITY_RATIO
+    growth_limit = MODE_GROWTH_LIMIT if mode_excited else GROWTH_LIMIT
+    if growth > growth_limit:
         reasons.append(f"the cable-force oscillation grows x{growth:.2f} over the window")
         events.append(Event(time_s=t_end, kind="oscillation_growth",
                             detail=f"std(F_c) last third / first third = {growth:.2f} "
-                                   f"(limit {GROWTH_LIMIT:g})"))
-    if share > MODE_SHARE_LIMIT and velocity_ratio > MODE_VELOCITY_RATIO:
+                                   f"(limit {growth_limit:g})"))
+    if mode_excited:
         events.append(Event(time_s=result.analysis_start_s, kind="cable_load_mode",
                             detail=f"omega_c = {omega_c:.3f} rad/s carries {100 * share:.0f} % "
                                    f"of the load-velocity variance (RMS {velocity_ratio:.2f} x "

@@ -19,7 +19,7 @@ import pytest
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import static_cable_force
-from sim.metrics import GROWTH_LIMIT, compute_metrics
+from sim.metrics import GROWTH_LIMIT, MODE_GROWTH_LIMIT, compute_metrics
 from sim.output import prepare_output_directory, write_run_outputs, write_timeseries_csv
 from sim.plots import RUN_FIGURES, save_run_figures
 from sim.result import CHANNELS, Event, SimulationResult
@@ -134,6 +134,21 @@ def test_growing_cable_force_oscillation_is_unstable():
     assert growing.cable_force_growth_ratio > GROWTH_LIMIT and not growing.stable
     assert growing.has_event("oscillation_growth")
     assert steady.cable_force_growth_ratio == pytest.approx(1.0, abs=0.02) and steady.stable
+
+
+def test_moderate_growth_is_unstable_only_while_the_cable_load_mode_is_excited():
+    """An envelope growing x1.6 between the thirds (between the two growth limits) judges a
+    run unstable when the load velocity is dominated by omega_c (a resonance building up,
+    fig. 6.20), stable otherwise (the spread of an irregular sea)."""
+    f_c0 = static_cable_force(BASE)
+    omega_c = cable_load_frequency(BASE, BASE.cable.length_m)
+    force = dict(cable_force_N=lambda t: f_c0 + 2e3 * (t + 70.0) * np.sin(W_WAVE * t))
+    mode = dict(load_velocity_m_s=lambda t: 0.4 * np.cos(omega_c * t))
+    plain = compute_metrics(regular(channels=force))
+    resonant = compute_metrics(regular(channels={**force, **mode}))
+    assert MODE_GROWTH_LIMIT < plain.cable_force_growth_ratio < GROWTH_LIMIT
+    assert plain.stable
+    assert resonant.has_event("cable_load_mode") and not resonant.stable
 
 
 def test_slack_fraction_and_snap_load_of_a_clipped_force():

@@ -1,0 +1,214 @@
+"""The thesis's nonlinear verification scenarios on the baseline (issue #4, "Must show").
+
+Each test runs the plant (``sim.run_simulation``) for the shortest honest duration (180 s,
+20 s ramp-in, analysis window 60-180 s) and judges it with ``sim.metrics``. Gains come from the
+linear analysis: K_p at 6 dB (6.37) and the recommended integral tension gain of
+``analysis.tension_feedback`` for the run's cable length, never a number tuned here.
+
+Where the plant does not (yet) reproduce a thesis statement, the test states the thesis claim
+and is marked ``xfail(strict=True)`` with the measured number: the finding stays visible, and
+the marker must be removed once the physics delivers it.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+import analysis
+import sim
+from analysis.tension_feedback import tension_design_at
+from hcctrl.config import load_config
+from hcctrl.controller import resolve_gains
+from sim.metrics import Metrics, compute_metrics
+from sim.result import SimulationResult
+from sim.spectra import cable_load_frequency
+
+BASE = load_config(None, [])
+SHORT = {"sim.duration_s": 180.0, "sim.ramp_s": 20.0, "sim.transient_s": 60.0}
+REGULAR = {"sea.kind": "regular", "vessel.motion": "prescribed",
+           "vessel.heave_amplitude_m": 1.5, "sea.period_s": 6.0}  # section 6.6
+AT_REST = {"vessel.motion": "prescribed", "vessel.heave_amplitude_m": 0.0}
+
+
+@functools.lru_cache(maxsize=None)
+def _run(items: tuple) -> tuple[SimulationResult, Metrics]:
+    config = BASE.replace(**dict(items))
+    gains = resolve_gains(config, analysis.proportional_gain_6db(config))
+    result = sim.run_simulation(config, gains)
+    return result, compute_metrics(result)
+
+
+def run(**overrides) -> tuple[SimulationResult, Metrics]:
+    """Run the baseline with SHORT and the given dotted overrides (cached per override set)."""
+    return _run(tuple(sorted({**SHORT, **overrides}.items())))
+
+
+def tension_feedback(length_m: float) -> dict:
+    """The analysis's recommended integral tension gain for this cable length (section 6.7)."""
+    config = BASE.replace(**{"cable.length_m": length_m})
+    k_p = analysis.proportional_gain_6db(config)
+    point = tension_design_at(config, analysis.linearize_servo(config), k_p, length_m=length_m)
+    return {"cable.length_m": length_m,
+            "controller.tension_integral_gain": point.integral_gain_recommended}
+
+
+def after(result: SimulationResult, t_s: float) -> np.ndarray:
+    return result.time_s >= t_s
+
+
+# -- at rest ----------------------------------------------------------------------------------
+
+
+def test_at_rest_the_plant_holds_its_static_equilibrium_within_1_mm_over_600_s():
+    """No waves: t = 0 is static equilibrium (passive precharge, cable stretch F_c0/K_c), so
+    neither the piston nor the load may drift more than 1 mm in 600 s."""
+    result, m = run(**AT_REST, **{"sim.duration_s": 600.0})
+    s = result.series
+    assert result.time_s[-1] == pytest.approx(600.0)
+    assert np.max(np.abs(s["piston_position_m"] - s["piston_position_m"][0])) < 1e-3
+    assert np.max(np.abs(s["load_position_m"] - s["load_position_m"][0])) < 1e-3
+    assert m.stable and not m.end_stop_hit
+
+
+# -- regular waves, P control at 6 dB (section 6.6, fig. 6.9-6.12 and 6.20) ---------------------
+
+
+@pytest.mark.parametrize("length_m", [500.0, 2000.0, 3000.0])
+def test_regular_waves_p_control_attenuates_86_to_97_percent(length_m):
+    """Section 6.6: 1.5 m heave, T = 6 s, K_p of (6.37): attenuation between 86 % and 97 %."""
+    _, m = run(**REGULAR, **{"cable.length_m": length_m})
+    assert 0.86 <= m.attenuation <= 0.97, m.attenuation
+    assert 0.80 <= m.attenuation_amplitude <= 0.97, m.attenuation_amplitude
+    assert m.stable and m.completed and not m.end_stop_hit
+
+
+def test_regular_waves_resonate_at_1289_m():
+    """Section 6.8.1 / fig. 6.20: at L = 1289 m omega_c = sqrt(EA/(L M)) equals the 6 s wave
+    frequency; the load motion exceeds the tip motion, the run reports the excited
+    cable-load mode and judges itself unstable (the oscillation is still growing)."""
+    _, m = run(**REGULAR, **{"cable.length_m": 1289.0})
+    _, ok = run(**REGULAR, **{"cable.length_m": 500.0})
+    assert m.cable_load_frequency_rad_s == pytest.approx(2.0 * math.pi / 6.0, rel=2e-3)
+    assert m.attenuation < 0.0 < ok.attenuation
+    assert m.cable_force_max_N - m.cable_force_min_N > 10.0 * (ok.cable_force_max_N
+                                                                - ok.cable_force_min_N)
+    assert m.has_event("cable_load_mode") and m.cable_load_mode_share > 0.9
+    assert not m.stable and m.completed
+
+
+# -- irregular seas (section 6.7, fig. 6.13-6.19) -----------------------------------------------
+
+
+def test_irregular_p_only_on_100_m_excites_the_cable_load_mode():
+    """Fig. 6.13 / 6.15: P control alone on a 100 m cable: the load-velocity spectrum peaks at
+    omega_c = sqrt(K_c/M) = 3.76 rad/s, the mode grows, and the run says so without crashing."""
+    result, m = run(**{"cable.length_m": 100.0})
+    omega_c = cable_load_frequency(BASE, 100.0)
+    assert result.completed
+    assert m.has_event("cable_load_mode")
+    assert m.load_velocity_peak_rad_s == pytest.approx(omega_c, rel=0.05)
+    assert not m.stable
+
+
+@pytest.mark.parametrize("length_m", [500.0, 100.0, 10.0])
+def test_irregular_tension_feedback_damps_the_cable_load_mode(length_m):
+    """Section 6.7, fig. 6.16: with the recommended integral tension gain the cable-load mode
+    is no longer excited, the run is stable and the attenuation is no worse than P alone."""
+    _, fb = run(**tension_feedback(length_m))
+    _, p_only = run(**{"cable.length_m": length_m})
+    assert fb.stable and not fb.has_event("cable_load_mode")
+    assert fb.cable_load_mode_share < 0.2
+    assert fb.attenuation >= p_only.attenuation - 1e-3
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "finding: with K_p at 6 dB (6.37) and the analysis's recommended K_I the attenuation is "
+    "95.8 % at 500, 100 and 10 m (irregular MPM sea through the closed-form RAO, 120 s "
+    "window), not > 98 %: the residual is the P servo's tracking lag "
+    "(velocity gain K_p K_q / A_p = 17 1/s at 0.8 rad/s -> ~4.5 %), which tension feedback "
+    "cannot remove; the thesis used a K_p 'far beyond' (6.37). No proportional tension gain is "
+    "recommended by the analysis, so 10 m runs with the integral term only."))
+@pytest.mark.parametrize("length_m", [500.0, 100.0, 10.0])
+def test_irregular_tension_feedback_attenuates_above_98_percent(length_m):
+    """Section 6.7 (fig. 6.17-6.19): attenuation above 98 % with cable-tension feedback."""
+    _, m = run(**tension_feedback(length_m))
+    assert m.attenuation > 0.98, m.attenuation
+
+
+# -- passive system alone (section 6.4, fig. 6.4-6.5) -------------------------------------------
+
+
+def test_passive_alone_attenuates_better_for_the_heavier_load():
+    """Fig. 6.4-6.5: the heavier the load, the more of the vessel motion the gas spring
+    absorbs: 100 t is attenuated better than 10 t; both are attenuated (0 < a < 1)."""
+    _, light = run(**REGULAR, **{"active.enabled": False, "load.mass_kg": 1.0e4})
+    _, heavy = run(**REGULAR, **{"active.enabled": False})
+    assert 0.0 < light.attenuation < heavy.attenuation < 1.0
+    assert light.stable and heavy.stable and not heavy.end_stop_hit
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "finding: the passive system alone attenuates a 10 t load (2 m3 displaced, 500 m, 1.5 m "
+    "heave at 6 s) by 27 %, not the thesis's ~50 % (fig. 6.4); 0.2 m3 displaced gives 26 %"))
+def test_passive_alone_attenuates_a_10_t_load_by_about_half():
+    """Fig. 6.4: about 50 % reduction for a 10 t load on a 500 m cable (here: 35-65 %)."""
+    _, m = run(**REGULAR, **{"active.enabled": False, "load.mass_kg": 1.0e4})
+    assert 0.35 <= m.attenuation <= 0.65, m.attenuation
+
+
+# -- loss of supply pressure (section 6.8.2, fig. 6.26) -----------------------------------------
+
+LOSS_AT_REST = {**AT_REST, "passive.enabled": False, "supply.loss_time_s": 30.0,
+                "sim.duration_s": 120.0}
+
+
+def test_supply_loss_without_balance_valve_lets_the_piston_run_away():
+    """Fig. 6.26 left: the active cylinder carries 2 F_c + m_t g; when the supply is lost the
+    load pulls the piston down to its end stop within seconds."""
+    result, m = run(**LOSS_AT_REST)
+    x_p = result.series["piston_position_m"]
+    assert m.has_event("supply_loss") and m.end_stop_hit
+    assert np.min(x_p[after(result, 30.0)]) < -0.95 * BASE.active.stroke_m / 2.0
+    stop = next(e.time_s for e in m.events if e.kind == "end_stop")
+    assert stop - 30.0 < 10.0
+
+
+def test_supply_loss_with_balance_valve_locks_the_piston():
+    """Fig. 6.26 right: the balance valve closes and holds the load: the piston moves less than
+    5 cm in the 90 s after the loss, and never reaches an end stop."""
+    result, m = run(**LOSS_AT_REST, **{"balance_valve.enabled": True})
+    x_p = result.series["piston_position_m"]
+    assert m.has_event("supply_loss") and not m.end_stop_hit
+    assert np.max(np.abs(x_p[after(result, 30.0)] - x_p[result.time_s < 30.0][-1])) < 0.05
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "finding: with the passive cylinder present, losing the supply at 90 s in 1.5 m / 6 s "
+    "waves gives -55 % attenuation over 100-180 s (passive alone: +79 %); the unpowered "
+    "active cylinder (P law still driving the spool into a drained supply, cavitating "
+    "chambers) fights the gas spring instead of letting the sheave float"))
+def test_supply_loss_with_passive_cylinder_falls_back_to_passive_compensation():
+    """Section 6.8.2: with the passive system present the compensator falls back to passive
+    compensation: after the loss the attenuation is within 0.15 of the passive system alone
+    and the piston does not run away."""
+    result, m = run(**REGULAR, **{"supply.loss_time_s": 25.0})
+    _, passive = run(**REGULAR, **{"active.enabled": False})
+    assert m.has_event("supply_loss") and not m.end_stop_hit
+    assert m.attenuation == pytest.approx(passive.attenuation, abs=0.15)
+
+
+# -- supply pressure (section 6.9, fig. 6.30) ---------------------------------------------------
+
+
+def test_swashplate_loop_holds_supply_pressure_near_350_bar_in_regular_waves():
+    """Fig. 6.30: the proportional swashplate loop keeps p_s close to 350 bar (here within
+    3 %) while the valve draws a flow that varies with the wave frequency."""
+    result, m = run(**REGULAR)
+    assert 0.97 * 350.0 <= m.supply_pressure_min_bar <= m.supply_pressure_max_bar <= 1.01 * 350.0
+    p_s = result.series["supply_pressure_Pa"][after(result, 60.0)]
+    assert np.ptp(p_s) > 0.0  # it is regulated, not clamped
+    assert m.spool_max_fraction > 0.1  # while the valve really draws flow
