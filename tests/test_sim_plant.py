@@ -1,0 +1,191 @@
+"""Physics of the nonlinear plant (thesis 6.1-6.9): equilibrium, components, events, faults."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hcctrl.config import load_config
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G, dimension, static_cable_force
+from hcctrl.tip_motion import TipMotion
+from sim import CHANNELS, run_simulation
+from sim.components.mechanics import karnopp_friction
+from sim.parameters import static_equilibrium
+
+KP = 0.082  # about the 6 dB gain of (6.37) on the baseline
+GAINS = ControllerGains(kp=KP)
+
+
+def _still() -> TipMotion:
+    return TipMotion(omega_rad_s=np.array([1.0]), amplitude_m=np.array([0.0]),
+                     phase_rad=np.array([0.0]))
+
+
+def _regular(amplitude: float = 1.5, period: float = 6.0) -> TipMotion:
+    return TipMotion(omega_rad_s=np.array([2 * np.pi / period]),
+                     amplitude_m=np.array([amplitude]), phase_rad=np.array([0.0]))
+
+
+@pytest.fixture(scope="module")
+def base():
+    return load_config(None)
+
+
+@pytest.mark.parametrize("passive", [True, False])
+def test_rest_is_exact_static_equilibrium_6_6(base, passive):
+    """At rest the plant stays at its t = 0 equilibrium: drift < 1 mm over 600 s."""
+    cfg = base.replace(**{"passive.enabled": passive, "sim.duration_s": 600.0})
+    r = run_simulation(cfg, GAINS, _still())
+    s = r.series
+    assert r.completed
+    assert np.ptp(s["piston_position_m"]) < 1e-3
+    assert np.ptp(s["load_position_m"]) < 1e-3
+    assert np.allclose(s["cable_force_N"], r.static_cable_force_N, rtol=1e-6)
+    assert not [e for e in r.events if e.kind != "spool_saturation"]
+
+
+def test_active_cylinder_carries_load_without_passive_6_27(base):
+    """Without the passive cylinder (p_a1 - p_a2) A_p = 2 F_c0 + m_t g, and the valve feeds
+    exactly the internal leakage C_im p_L (6.25-6.26 with zero derivatives)."""
+    cfg = base.replace(**{"passive.enabled": False})
+    eq = static_equilibrium(cfg, GAINS)
+    dim = dimension(cfg)
+    load = 2 * static_cable_force(cfg) + cfg.active.moving_mass_kg * G
+    assert (eq.p_a1_Pa - eq.p_a2_Pa) * dim.piston_area_m2 == pytest.approx(load, rel=1e-9)
+    # matched valve, symmetric edges: supply-to-1 and 2-to-tank see the same drop
+    assert cfg.supply.pressure_Pa - eq.p_a1_Pa == pytest.approx(eq.p_a2_Pa, rel=1e-3)
+    assert eq.spool_m > 0
+
+
+def test_channels_complete_and_finite_when_components_absent(base):
+    """Every contract channel exists, has the grid's length and is finite (passive absent)."""
+    cfg = base.replace(**{"passive.enabled": False, "sim.duration_s": 70.0})
+    r = run_simulation(cfg, GAINS, _regular())
+    assert set(CHANNELS) <= set(r.series)
+    n = round(cfg.sim.duration_s * cfg.sim.output_rate_hz) + 1
+    assert r.time_s.shape == (n,)
+    for name in CHANNELS:
+        assert r.series[name].shape == r.time_s.shape
+        assert np.all(np.isfinite(r.series[name])), name
+    assert np.all(r.series["p_p1_Pa"] == 0.0) and np.all(r.series["gas_volume_m3"] == 0.0)
+
+
+def test_passive_gas_follows_polytropic_law_6_13(base):
+    """Passive alone: p V^kappa stays constant in both chambers (6.13) while the sheave moves."""
+    cfg = base.replace(**{"active.enabled": False, "sim.duration_s": 70.0})
+    r = run_simulation(cfg, GAINS, _regular())
+    s = r.series
+    kappa = cfg.passive.polytropic_index
+    assert np.ptp(s["piston_position_m"]) > 0.1
+    pv = s["p_p1_Pa"] * s["gas_volume_m3"] ** kappa
+    assert np.ptp(pv) / pv[0] < 1e-6
+    v2 = cfg.passive.rod_side_volume_m3 - cfg.passive.area_rod_side_m2 * s["piston_position_m"]
+    pv2 = s["p_p2_Pa"] * v2 ** kappa
+    assert np.ptp(pv2) / pv2[0] < 1e-6
+
+
+def test_karnopp_friction_sticks_and_slips_section_6_3():
+    """F_K of section 6.3: inside the band the friction cancels external forces below F_cou
+    (plus a decay of the band velocity), above F_cou it breaks away, outside it is -F_cou sgn v."""
+    f_cou, band, c = 2e4, 1e-3, 2.7e5
+    assert karnopp_friction(0.0, 1.5e4, f_cou, band, c) == pytest.approx(-1.5e4)
+    assert karnopp_friction(0.0, -3e4, f_cou, band, c) == pytest.approx(f_cou)
+    assert karnopp_friction(5e-4, 0.0, f_cou, band, c) == pytest.approx(-c * 5e-4)
+    assert karnopp_friction(0.2, 5e4, f_cou, band, c) == pytest.approx(-f_cou)
+    assert karnopp_friction(-0.2, 5e4, f_cou, band, c) == pytest.approx(f_cou)
+
+
+def test_large_coulomb_friction_locks_sheave_to_vessel(base):
+    """Passive alone with F_cou far above the dynamic forces: the sheave sticks (x_p ~ 0), so
+    the load follows the crane tip (no compensation)."""
+    cfg = base.replace(**{"active.enabled": False, "friction.coulomb_N": 1e6,
+                          "sim.duration_s": 70.0})
+    r = run_simulation(cfg, GAINS, _regular(amplitude=0.5))
+    s = r.series
+    assert np.ptp(s["piston_position_m"]) < 1e-3
+    w = r.time_s >= cfg.sim.transient_s
+    assert np.std(s["load_position_m"][w]) > 0.9 * np.std(s["tip_heave_m"][w])
+
+
+def test_slack_cable_reports_slack_and_snap_loads_6_2(base):
+    """Tension-only cable (6.2): an uncompensated violent heave makes it slack; the run reports
+    slack and re-tensioning with the snap-load peak, F_c never negative."""
+    cfg = base.replace(**{"cable.length_m": 100.0, "sim.duration_s": 30.0,
+                          "sim.transient_s": 10.0, "sim.ramp_s": 5.0})
+    r = run_simulation(cfg, ControllerGains(kp=1e-4), _regular(amplitude=2.0, period=np.pi))
+    kinds = [e.kind for e in r.events]
+    assert "slack" in kinds and "retension" in kinds
+    assert r.series["cable_force_N"].min() == 0.0
+    snap = next(e for e in r.events if e.kind == "retension")
+    assert "kN" in snap.detail
+    assert r.series["cable_force_N"].max() > 2 * r.static_cable_force_N
+
+
+def test_events_are_rate_limited(base):
+    """A chattering condition produces at most one listed event per kind and interval."""
+    cfg = base.replace(**{"cable.length_m": 100.0, "sim.duration_s": 30.0,
+                          "sim.transient_s": 10.0, "sim.ramp_s": 5.0})
+    r = run_simulation(cfg, ControllerGains(kp=1e-4), _regular(amplitude=2.0, period=np.pi))
+    for kind in {e.kind for e in r.events}:
+        times = [e.time_s for e in r.events if e.kind == kind and "further" not in e.detail]
+        assert np.all(np.diff(times) >= cfg.sim.event_interval_s - 1e-9)
+    assert len(r.events) < 3 * len({e.kind for e in r.events}) * cfg.sim.duration_s
+
+
+def test_supply_pressure_held_by_swashplate_loop_fig_6_30(base):
+    """Regular waves: the P swashplate loop keeps p_s within a few bar below 350 bar."""
+    cfg = base.replace(**{"sim.duration_s": 90.0})
+    r = run_simulation(cfg, GAINS, _regular())
+    w = r.time_s >= cfg.sim.transient_s
+    p_s = r.series["supply_pressure_Pa"][w] / 1e5
+    assert p_s.max() <= 350.0 + 1e-6 and p_s.min() > 340.0
+    assert np.ptp(p_s) > 0.1  # it does ripple with the flow demand
+    assert 0.0 < r.series["swashplate_fraction"][w].max() < 1.0
+
+
+def _loss(base, passive: bool, balance: bool, crack: float = 5.0):
+    cfg = base.replace(**{"passive.enabled": passive, "balance_valve.enabled": balance,
+                          "balance_valve.crack_ratio": crack, "supply.loss_time_s": 2.0,
+                          "sim.duration_s": 12.0, "sim.transient_s": 1.0, "sim.ramp_s": 0.0})
+    return cfg, run_simulation(cfg, GAINS, _still())
+
+
+def test_loss_of_supply_without_balance_valve_runs_away_fig_6_26(base):
+    """Active cylinder carrying the load, supply lost: the piston runs to its end stop."""
+    cfg, r = _loss(base, passive=False, balance=False)
+    kinds = [e.kind for e in r.events]
+    assert "supply_loss" in kinds and "end_stop" in kinds and "cavitation" in kinds
+    x = r.series["piston_position_m"]
+    assert x[-1] < -0.95 * cfg.active.stroke_m / 2
+    assert x.min() > -cfg.active.stroke_m / 2 - 0.01  # the stop holds within 1 cm
+    assert np.all(r.series["p_a1_Pa"] >= 0) and np.all(r.series["p_a2_Pa"] >= 0)
+
+
+def test_loss_of_supply_with_balance_valve_locks_fig_6_26(base):
+    """With a balance valve on the load-holding chamber the piston locks (leakage creep only)."""
+    cfg, r = _loss(base, passive=False, balance=True)
+    x = r.series["piston_position_m"]
+    after = r.time_s >= 2.0
+    assert np.ptp(x[after]) < 0.01
+    assert "balance_valve" in [e.kind for e in r.events]
+
+
+def test_loss_of_supply_with_passive_falls_back_to_passive(base):
+    """With the passive cylinder carrying the load, loss of supply leaves the sheave floating
+    on the gas spring near mid-stroke instead of running away."""
+    cfg, r = _loss(base, passive=True, balance=False)
+    assert abs(r.series["piston_position_m"]).max() < 0.05
+    assert "end_stop" not in [e.kind for e in r.events]
+
+
+def test_non_finite_state_is_reported_not_raised(base):
+    """An unstable step size makes the state blow up: the run stops and says so."""
+    cfg = base.replace(**{"sim.dt_s": 0.025, "sim.duration_s": 70.0})
+    r = run_simulation(cfg, GAINS, _regular())
+    assert not r.completed
+    assert r.events[-1].kind == "non_finite" or "non_finite" in [e.kind for e in r.events]
+    assert r.time_s.size == r.series["piston_position_m"].size
+    assert math.isnan(r.energy_balance_error)
