@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "nyquist": "hcctrl.commands.nyquist",
     "rlocus": "hcctrl.commands.rlocus",
     "resonance": "hcctrl.commands.resonance",
+    "simulate": "hcctrl.commands.simulate",
 }
 
 EXIT_USAGE = 2

@@ -8,8 +8,9 @@ through plain :class:`matplotlib.figure.Figure` objects (no pyplot state, any ba
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING, Callable, Mapping
 
+import control as ct
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -148,6 +149,40 @@ def plot_passive_pv(result: SimulationResult, ax: Axes | None = None) -> Axes:
     ax.grid(True)
     ax.legend(loc="upper right", fontsize="small")
     return ax
+
+
+def plot_bode_overlay(systems: Mapping[str, ct.LTI], omega_rad_s: np.ndarray,
+                      axes: tuple[Axes, Axes] | None = None,
+                      title: str = "Bode diagram") -> tuple[Axes, Axes]:
+    """Magnitude [dB] and phase [deg] of several SISO systems on shared axes (fig. 6.7).
+
+    Parameters
+    ----------
+    systems : mapping
+        Legend label -> python-control SISO system.
+    omega_rad_s : ndarray
+        Frequency grid [rad/s].
+    axes : (Axes, Axes), optional
+        Magnitude and phase axes; a new two-row figure when None.
+    title : str
+    """
+    if axes is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure()
+        axes = (fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2))
+    ax_mag, ax_phase = axes
+    for (label, system), style in zip(systems.items(), ("-", "--", ":", "-.")):
+        response = ct.frequency_response(system, omega_rad_s)
+        ax_mag.semilogx(omega_rad_s, 20.0 * np.log10(response.magnitude), style, label=label)
+        ax_phase.semilogx(omega_rad_s, np.degrees(np.unwrap(response.phase)), style,
+                          label=label)
+    ax_mag.set(title=title, ylabel="magnitude [dB]")
+    ax_phase.set(xlabel="frequency omega [rad/s]", ylabel="phase [deg]")
+    for ax in axes:
+        ax.grid(True, which="both")
+    ax_mag.legend(loc="lower left", fontsize="small")
+    return ax_mag, ax_phase
 
 
 RUN_FIGURES: dict[str, Callable[[SimulationResult, Axes], Axes]] = {

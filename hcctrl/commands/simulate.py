@@ -1,0 +1,212 @@
+"""``hcctrl simulate``: one nonlinear verification run, or the linear <-> nonlinear overlay.
+
+The composition layer: resolves ``controller.kp = "6dB"`` through :mod:`analysis`, runs the
+plant of :mod:`sim`, judges it with :func:`sim.metrics.compute_metrics` and prints a table or
+JSON; ``--out DIR`` writes the time series and the run figures. ``--linearize`` instead
+linearises the plant numerically at static equilibrium and overlays its Bode diagram on the
+(6.33) transfer function (fig. 6.7).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import control as ct
+import numpy as np
+
+import analysis
+from hcctrl.config import Config
+from hcctrl.controller import resolve_gains
+from sim.metrics import Metrics, compute_metrics
+from sim.output import prepare_output_directory
+
+HELP = "run one nonlinear verification: attenuation, cable force, stroke/valve/supply usage, events"
+EXAMPLE = ("hcctrl simulate --set sea.kind=regular --set vessel.motion=prescribed "
+           "--set sim.duration_s=180 --out run1")
+
+LINEARIZE_FIGURE = "linearization_bode.png"
+OMEGA_GRID_RAD_S = np.logspace(-1.0, 3.0, 401)  # the issue's 0.1-1000 rad/s comparison band
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print the results as JSON")
+    parser.add_argument("--out", metavar="DIR",
+                        help="write timeseries.csv, metrics.json and the run figures (PNG) here")
+    parser.add_argument("--linearize", action="store_true",
+                        help="instead of a time run: linearise the plant at static equilibrium "
+                             f"and write the Bode overlay with (6.33) ({LINEARIZE_FIGURE} in "
+                             "--out DIR, default the current directory)")
+
+
+def run(args: argparse.Namespace, config: Config) -> int:
+    out_dir = prepare_output_directory(args.out) if args.out else None
+    if args.linearize:
+        return _run_linearize(args, config, out_dir or Path("."))
+    import sim
+
+    gains = resolve_gains(config, analysis.proportional_gain_6db(config))
+    result = sim.run_simulation(config, gains)
+    metrics = compute_metrics(result)
+    files: dict[str, str] = {}
+    if out_dir is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        from sim.output import write_run_outputs
+
+        outputs = write_run_outputs(result, metrics, out_dir)
+        files = {"timeseries_csv": str(outputs.timeseries_csv),
+                 "metrics_json": str(outputs.metrics_json),
+                 **{f"figure_{k}": str(p) for k, p in outputs.figures.items()}}
+    if args.json:
+        payload = metrics.to_json_dict()
+        payload.update(kp=gains.kp, tension_integral_gain=gains.tension_integral_gain,
+                       tension_proportional_gain=gains.tension_proportional_gain, files=files)
+        print(json.dumps(payload, indent=2))
+    else:
+        print(format_table(metrics, gains.kp))
+        for path in files.values():
+            print(f"wrote {path}")
+    return 0
+
+
+def format_table(m: Metrics, kp: float) -> str:
+    """The readable terminal report of one run."""
+    rows: list[tuple[str, str, str]] = [
+        ("attenuation (std form)", f"{100 * m.attenuation:.2f}", "%"),
+        ("attenuation (amplitude form)", f"{100 * m.attenuation_amplitude:.2f}", "%"),
+        ("crane-tip heave std", f"{m.tip_heave_std_m:.4f}", "m"),
+        ("load heave std (detrended)", f"{m.load_heave_std_m:.4f}", "m"),
+        ("cable force min / static / max",
+         f"{m.cable_force_min_N / 1e3:.1f} / {m.cable_force_static_N / 1e3:.1f} / "
+         f"{m.cable_force_max_N / 1e3:.1f}", "kN"),
+        ("slack fraction", f"{100 * m.slack_fraction:.2f}", "%"),
+        ("snap load max", f"{m.snap_load_max_N / 1e3:.1f}", "kN"),
+        ("stroke used", f"{m.stroke_used_m:.3f} m ({100 * m.stroke_used_fraction:.0f} % of "
+                        "the stroke)", ""),
+        ("end stop hit", "yes" if m.end_stop_hit else "no", ""),
+        ("spool max", f"{100 * m.spool_max_fraction:.1f}", "% of x_v,max"),
+        ("piston speed max", f"{m.piston_speed_max_m_s:.3f}", "m/s"),
+        ("supply pressure min / max",
+         f"{m.supply_pressure_min_bar:.1f} / {m.supply_pressure_max_bar:.1f}", "bar"),
+        ("cable-load mode omega_c / share",
+         f"{m.cable_load_frequency_rad_s:.3f} rad/s / {100 * m.cable_load_mode_share:.0f} % of "
+         "the load-velocity variance", ""),
+        ("cable-force growth ratio", f"{m.cable_force_growth_ratio:.2f}", ""),
+        ("energy balance error", f"{m.energy_balance_error:.2e}", ""),
+        ("K_p", f"{kp:.4f}", "m/m"),
+        ("stable", "yes" if m.stable else "NO: " + "; ".join(m.instability_reasons), ""),
+        ("simulated / wall time", f"{m.duration_s:.0f} / {m.wall_time_s:.2f}", "s"),
+        ("steps", f"{m.steps}", ""),
+    ]
+    width = max(len(r[0]) for r in rows)
+    lines = [f"nonlinear run, analysis window {m.analysis_start_s:g}-{m.duration_s:g} s"]
+    lines += [f"  {name:<{width}}  {value} {unit}".rstrip() for name, value, unit in rows]
+    if m.events:
+        lines.append(f"events ({len(m.events)}):")
+        lines += [f"  {e.time_s:9.3f} s  {e.kind:<16} {e.detail}" for e in m.events]
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True, eq=False)
+class LinearizationCheck:
+    """The numerically linearised plant against the (6.33) servo transfer function (fig. 6.7).
+
+    Attributes
+    ----------
+    plant : control.StateSpace
+        x_v -> x_p of the nonlinear plant linearised at static equilibrium.
+    reference : control.TransferFunction
+        x_v -> x_p of (6.33) from the analysis.
+    omega_rad_s : ndarray
+        Comparison grid [rad/s].
+    omega_h_linearized_rad_s, omega_h_analysis_rad_s : float
+        omega_h from the plant's eigenvalues and from (6.35) [rad/s].
+    zeta_h_linearized, zeta_h_analysis : float
+    magnitude_deviation_max_dB : float
+        max |20 log10 |G_plant| - 20 log10 |G_(6.33)|| over the grid [dB].
+    """
+
+    plant: ct.StateSpace
+    reference: ct.TransferFunction
+    omega_rad_s: np.ndarray
+    omega_h_linearized_rad_s: float
+    omega_h_analysis_rad_s: float
+    zeta_h_linearized: float
+    zeta_h_analysis: float
+    magnitude_deviation_max_dB: float
+
+    @property
+    def omega_h_relative_error(self) -> float:
+        """(omega_h linearised - omega_h (6.35)) / omega_h (6.35)."""
+        return self.omega_h_linearized_rad_s / self.omega_h_analysis_rad_s - 1.0
+
+    def to_json_dict(self) -> dict[str, Any]:
+        return {"omega_h_linearized_rad_s": self.omega_h_linearized_rad_s,
+                "omega_h_analysis_rad_s": self.omega_h_analysis_rad_s,
+                "omega_h_relative_error": self.omega_h_relative_error,
+                "zeta_h_linearized": self.zeta_h_linearized,
+                "zeta_h_analysis": self.zeta_h_analysis,
+                "magnitude_deviation_max_dB": self.magnitude_deviation_max_dB,
+                "omega_min_rad_s": float(self.omega_rad_s[0]),
+                "omega_max_rad_s": float(self.omega_rad_s[-1])}
+
+
+def linearization_check(config: Config, omega_rad_s: np.ndarray = OMEGA_GRID_RAD_S
+                        ) -> LinearizationCheck:
+    """Compare :func:`sim.linearize.linearize_plant` with the (6.33) x_v -> x_p function.
+
+    Parameters
+    ----------
+    config : Config
+    omega_rad_s : ndarray
+        Frequency grid [rad/s], default 0.1-1000 rad/s.
+    """
+    from sim.linearize import linearize_plant
+
+    linear = linearize_plant(config)
+    servo = analysis.linearize_servo(config)
+    plant = linear.spool_to_piston()
+    reference = analysis.servo_spool_to_piston_tf(servo)
+    mag_plant = ct.frequency_response(plant, omega_rad_s).magnitude
+    mag_ref = ct.frequency_response(reference, omega_rad_s).magnitude
+    deviation = float(np.max(np.abs(20.0 * np.log10(mag_plant / mag_ref))))
+    return LinearizationCheck(plant=plant, reference=reference, omega_rad_s=omega_rad_s,
+                              omega_h_linearized_rad_s=linear.omega_h_rad_s,
+                              omega_h_analysis_rad_s=servo.omega_h_rad_s,
+                              zeta_h_linearized=linear.zeta_h, zeta_h_analysis=servo.zeta_h,
+                              magnitude_deviation_max_dB=deviation)
+
+
+def _run_linearize(args: argparse.Namespace, config: Config, out_dir: Path) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from sim.plots import plot_bode_overlay
+
+    check = linearization_check(config)
+    fig = Figure(figsize=(8.0, 6.0), layout="constrained")
+    plot_bode_overlay({"nonlinear plant, linearised at rest": check.plant,
+                       "(6.33) transfer function": check.reference}, check.omega_rad_s,
+                      (fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2)),
+                      title="Servo x_v -> x_p: linearised plant vs (6.33) (fig. 6.7)")
+    path = out_dir / LINEARIZE_FIGURE
+    fig.savefig(path, dpi=120)
+    if args.json:
+        print(json.dumps({**check.to_json_dict(), "figure": str(path)}, indent=2))
+    else:
+        print("linearised plant vs (6.33), x_v -> x_p")
+        print(f"  omega_h  linearised {check.omega_h_linearized_rad_s:.2f} rad/s, (6.35) "
+              f"{check.omega_h_analysis_rad_s:.2f} rad/s ({100 * check.omega_h_relative_error:+.2f} %)")
+        print(f"  zeta_h   linearised {check.zeta_h_linearized:.4f}, (6.35) "
+              f"{check.zeta_h_analysis:.4f}")
+        print(f"  max magnitude deviation {check.magnitude_deviation_max_dB:.3f} dB over "
+              f"{check.omega_rad_s[0]:g}-{check.omega_rad_s[-1]:g} rad/s")
+        print(f"wrote {path}")
+    return 0
