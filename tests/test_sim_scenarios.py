@@ -105,12 +105,15 @@ def test_regular_waves_resonate_at_1289_m():
 
 def test_irregular_p_only_on_100_m_excites_the_cable_load_mode():
     """Fig. 6.13 / 6.15: P control alone on a 100 m cable: the load-velocity spectrum peaks at
-    omega_c = sqrt(K_c/M) = 3.76 rad/s, the mode grows, and the run says so without crashing."""
-    result, m = run(**{"cable.length_m": 100.0})
+    omega_c = sqrt(K_c/M) = 3.76 rad/s, the mode grows until the cable goes slack and snaps
+    taut again (300 s run), and the run reports all of it without crashing."""
+    result, m = run(**{"cable.length_m": 100.0, "sim.duration_s": 300.0})
     omega_c = cable_load_frequency(BASE, 100.0)
     assert result.completed
     assert m.has_event("cable_load_mode")
     assert m.load_velocity_peak_rad_s == pytest.approx(omega_c, rel=0.05)
+    assert m.has_event("slack") and m.has_event("retension")
+    assert m.snap_load_max_N > 1.5 * m.cable_force_static_N
     assert not m.stable
 
 
@@ -212,3 +215,30 @@ def test_swashplate_loop_holds_supply_pressure_near_350_bar_in_regular_waves():
     p_s = result.series["supply_pressure_Pa"][after(result, 60.0)]
     assert np.ptp(p_s) > 0.0  # it is regulated, not clamped
     assert m.spool_max_fraction > 0.1  # while the valve really draws flow
+
+
+# -- long variants (pytest -m slow) --------------------------------------------------------------
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("length_m", [500.0, 100.0, 10.0])
+def test_600_s_irregular_with_tension_feedback_stays_stable(length_m):
+    """The full 600 s baseline sea with the recommended K_I: stable, no excited cable-load mode,
+    no slack, energy audit closed."""
+    _, m = run(**tension_feedback(length_m), **{"sim.duration_s": 600.0})
+    assert m.stable and not m.has_event("cable_load_mode") and m.slack_fraction == 0.0
+    assert m.energy_balance_error < 1e-3
+
+
+@pytest.mark.slow
+def test_3_hour_sea_state_p_only_builds_up_the_500_m_mode_tension_feedback_does_not():
+    """A 3-hour sea state is practical, and long enough to see what 120 s hides: P control
+    leaves the 500 m cable-load mode slightly negatively damped (analysis: zeta ~ -7e-4), so
+    over 3 h it builds up and the run reports it (measured: growth x17.5, 100 % of the
+    load-velocity variance at omega_c); with the recommended K_I it stays stable."""
+    three_hours = {"sim.duration_s": 10800.0}
+    result, p_only = run(**three_hours)
+    _, fb = run(**tension_feedback(500.0), **three_hours)
+    assert result.completed and result.time_s[-1] == pytest.approx(10800.0)
+    assert p_only.has_event("cable_load_mode") and not p_only.stable
+    assert fb.stable and not fb.has_event("cable_load_mode") and fb.attenuation > 0.9

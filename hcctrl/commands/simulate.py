@@ -29,6 +29,7 @@ EXAMPLE = ("hcctrl simulate --set sea.kind=regular --set vessel.motion=prescribe
            "--set sim.duration_s=180 --out run1")
 
 LINEARIZE_FIGURE = "linearization_bode.png"
+TABLE_EVENTS = 20  # events listed in the text table
 OMEGA_GRID_RAD_S = np.logspace(-1.0, 3.0, 401)  # the issue's 0.1-1000 rad/s comparison band
 
 
@@ -108,7 +109,10 @@ def format_table(m: Metrics, kp: float) -> str:
     lines += [f"  {name:<{width}}  {value} {unit}".rstrip() for name, value, unit in rows]
     if m.events:
         lines.append(f"events ({len(m.events)}):")
-        lines += [f"  {e.time_s:9.3f} s  {e.kind:<16} {e.detail}" for e in m.events]
+        lines += [f"  {e.time_s:9.3f} s  {e.kind:<18} {e.detail}"
+                  for e in m.events[:TABLE_EVENTS]]
+        if len(m.events) > TABLE_EVENTS:
+            lines.append(f"  ... {len(m.events) - TABLE_EVENTS} more (all in --json)")
     return "\n".join(lines)
 
 
