@@ -79,7 +79,11 @@ def test_at_rest_the_plant_holds_its_static_equilibrium_within_1_mm_over_600_s()
 
 @pytest.mark.parametrize("length_m", [500.0, 2000.0, 3000.0])
 def test_regular_waves_p_control_attenuates_86_to_97_percent(length_m):
-    """Section 6.6: 1.5 m heave, T = 6 s, K_p of (6.37): attenuation between 86 % and 97 %."""
+    """Section 6.6: 1.5 m heave, T = 6 s, K_p of (6.37): attenuation between 86 % and 97 %.
+
+    The thesis does not say which form; the std form is held to 86-97 %. The amplitude form
+    is only held to >= 80 %: at 2000 m it measures 81.7 % because the ramp-in leaves the
+    lightly damped cable-load mode (0.84 rad/s) beating with the wave in the 120 s window."""
     _, m = run(**REGULAR, **{"cable.length_m": length_m})
     assert 0.86 <= m.attenuation <= 0.97, m.attenuation
     assert 0.80 <= m.attenuation_amplitude <= 0.97, m.attenuation_amplitude
