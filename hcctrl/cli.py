@@ -17,6 +17,7 @@ from hcctrl.errors import ConfigError
 
 # Command name -> module; the order is the order of `hcctrl --help`.
 COMMANDS: dict[str, str] = {
+    "report": "hcctrl.commands.report",
     "config": "hcctrl.commands.config",
     "sea": "hcctrl.commands.sea",
     "design": "hcctrl.commands.design",

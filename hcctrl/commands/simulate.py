@@ -20,8 +20,8 @@ import numpy as np
 
 import analysis
 from hcctrl.config import Config
-from hcctrl.controller import resolve_gains
-from sim.metrics import Metrics, compute_metrics
+from hcctrl.runs import verification_run
+from sim.metrics import Metrics
 from sim.output import prepare_output_directory
 
 HELP = "run one nonlinear verification: attenuation, cable force, stroke/valve/supply usage, events"
@@ -47,11 +47,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
     out_dir = prepare_output_directory(args.out) if args.out else None
     if args.linearize:
         return _run_linearize(args, config, out_dir or Path("."))
-    import sim
-
-    gains = resolve_gains(config, analysis.proportional_gain_6db(config))
-    result = sim.run_simulation(config, gains)
-    metrics = compute_metrics(result)
+    run_ = verification_run(config)
     files: dict[str, str] = {}
     if out_dir is not None:
         import matplotlib
@@ -59,17 +55,14 @@ def run(args: argparse.Namespace, config: Config) -> int:
         matplotlib.use("Agg")
         from sim.output import write_run_outputs
 
-        outputs = write_run_outputs(result, metrics, out_dir)
+        outputs = write_run_outputs(run_.result, run_.metrics, out_dir)
         files = {"timeseries_csv": str(outputs.timeseries_csv),
                  "metrics_json": str(outputs.metrics_json),
                  **{f"figure_{k}": str(p) for k, p in outputs.figures.items()}}
     if args.json:
-        payload = metrics.to_json_dict()
-        payload.update(kp=gains.kp, tension_integral_gain=gains.tension_integral_gain,
-                       tension_proportional_gain=gains.tension_proportional_gain, files=files)
-        print(json.dumps(payload, indent=2))
+        print(json.dumps({**run_.payload(), "files": files}, indent=2))
     else:
-        print(format_table(metrics, gains.kp))
+        print(format_table(run_.metrics, run_.gains.kp))
         for path in files.values():
             print(f"wrote {path}")
     return 0
@@ -186,20 +179,26 @@ def linearization_check(config: Config, omega_rad_s: np.ndarray = OMEGA_GRID_RAD
                               magnitude_deviation_max_dB=deviation)
 
 
-def _run_linearize(args: argparse.Namespace, config: Config, out_dir: Path) -> int:
-    import matplotlib
-
-    matplotlib.use("Agg")
+def linearization_figure(check: LinearizationCheck) -> "Figure":
+    """Bode overlay of the linearised plant on the (6.33) transfer function (fig. 6.7)."""
     from matplotlib.figure import Figure
 
     from sim.plots import plot_bode_overlay
 
-    check = linearization_check(config)
     fig = Figure(figsize=(8.0, 6.0), layout="constrained")
     plot_bode_overlay({"nonlinear plant, linearised at rest": check.plant,
                        "(6.33) transfer function": check.reference}, check.omega_rad_s,
                       (fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2)),
                       title="Servo x_v -> x_p: linearised plant vs (6.33) (fig. 6.7)")
+    return fig
+
+
+def _run_linearize(args: argparse.Namespace, config: Config, out_dir: Path) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    check = linearization_check(config)
+    fig = linearization_figure(check)
     path = out_dir / LINEARIZE_FIGURE
     fig.savefig(path, dpi=120)
     if args.json:

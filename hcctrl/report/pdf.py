@@ -10,6 +10,7 @@ from pathlib import Path
 from xml.sax.saxutils import escape
 
 import matplotlib
+import numpy as np
 from reportlab.lib import colors
 from reportlab.lib.pagesizes import A4
 from reportlab.lib.styles import ParagraphStyle, getSampleStyleSheet
@@ -55,10 +56,20 @@ def _styles() -> dict[str, ParagraphStyle]:
     }
 
 
+def _column_widths(t: Table, width: float) -> list[float]:
+    """Share the width by each column's typical text length (long prose columns get more)."""
+    lengths = []
+    for i, head in enumerate(t.header):
+        cells = [len(str(row[i])) for row in t.rows] or [0]
+        lengths.append(max(len(head) * 0.6, min(float(np.percentile(cells, 90)), 60.0), 4.0))
+    total = sum(lengths)
+    return [width * n / total for n in lengths]
+
+
 def _table(t: Table, st: dict[str, ParagraphStyle], width: float) -> list:
     data = [[RLParagraph(escape(h), st["cellhead"]) for h in t.header]]
     data += [[RLParagraph(escape(c), st["cell"]) for c in row] for row in t.rows]
-    table = RLTable(data, repeatRows=1, colWidths=[width / len(t.header)] * len(t.header))
+    table = RLTable(data, repeatRows=1, colWidths=_column_widths(t, width))
     style = [("GRID", (0, 0), (-1, -1), 0.4, colors.HexColor("#bbbbbb")),
              ("BACKGROUND", (0, 0), (-1, 0), colors.HexColor("#e8eef5")),
              ("VALIGN", (0, 0), (-1, -1), "TOP")]

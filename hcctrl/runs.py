@@ -1,0 +1,56 @@
+"""One nonlinear verification run, composed: gains from the linear design, plant, metrics.
+
+The composition layer shared by ``hcctrl simulate`` and ``hcctrl report``, so both print the
+same numbers for the same config.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import analysis
+import sim
+from hcctrl.config import Config
+from hcctrl.controller import ControllerGains, resolve_gains
+from sim.metrics import Metrics, compute_metrics
+
+
+@dataclass(frozen=True, eq=False)
+class VerificationRun:
+    """A finished run with its judgement.
+
+    Attributes
+    ----------
+    gains : ControllerGains
+        The gains used (``kp = "6dB"`` resolved by (6.37)).
+    result : sim.SimulationResult
+    metrics : sim.metrics.Metrics
+    """
+
+    gains: ControllerGains
+    result: sim.SimulationResult
+    metrics: Metrics
+
+    def payload(self) -> dict[str, Any]:
+        """The ``hcctrl simulate --json`` dict (without the written-files entry)."""
+        out = self.metrics.to_json_dict()
+        out.update(kp=self.gains.kp, tension_integral_gain=self.gains.tension_integral_gain,
+                   tension_proportional_gain=self.gains.tension_proportional_gain)
+        return out
+
+
+def verification_run(config: Config) -> VerificationRun:
+    """Resolve the gains, run the nonlinear plant and judge the run.
+
+    Parameters
+    ----------
+    config : Config
+
+    Returns
+    -------
+    VerificationRun
+    """
+    gains = resolve_gains(config, analysis.proportional_gain_6db(config))
+    result = sim.run_simulation(config, gains)
+    return VerificationRun(gains=gains, result=result, metrics=compute_metrics(result))

@@ -1,0 +1,109 @@
+"""`hcctrl report` on the embedded baseline: all four outputs, and every number in
+summary.json equal to what `hcctrl sea/design/simulate --json` print for the same config."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+
+import pytest
+
+from hcctrl.cli import main
+
+VOLATILE = {"wall_time_s", "files"}  # timing and written paths differ between processes
+
+
+def _normalise(value):
+    """JSON as the report writes it: NaN/inf -> None, tuples -> lists."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _normalise(v) for k, v in value.items() if k not in VOLATILE}
+    if isinstance(value, (list, tuple)):
+        return [_normalise(v) for v in value]
+    return value
+
+
+def _cli_json(capsys, argv):
+    assert main(argv) == 0
+    return _normalise(json.loads(capsys.readouterr().out))
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rep") / "hcctrl-report"
+    assert main(["report", "--out", str(out), "--quiet"]) == 0
+    return out
+
+
+def test_all_four_outputs_exist(report):
+    assert (report / "report.html").stat().st_size > 0
+    assert (report / "report.pdf").read_bytes().startswith(b"%PDF")
+    assert json.loads((report / "summary.json").read_text())["config_source"]
+    assert len(list((report / "figures").glob("*.png"))) >= 10
+
+
+def test_html_references_every_figure_and_needs_no_network(report):
+    html = (report / "report.html").read_text()
+    referenced = set(re.findall(r'data-file="figures/([^"]+)"', html))
+    on_disk = {p.name for p in (report / "figures").glob("*.png")}
+    assert referenced == on_disk
+    assert html.count('src="data:image/png;base64,') == len(on_disk)
+    assert not re.search(r'(src|href)="https?://', html)
+
+
+def test_summary_design_equals_design_json(report, capsys):
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["design"] == _cli_json(capsys, ["design", "--json"])
+
+
+def test_summary_sea_equals_sea_json(report, capsys):
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["sea"] == _cli_json(capsys, ["sea", "--json"])
+
+
+def test_summary_runs_equal_simulate_json_with_their_overrides(report, capsys):
+    summary = json.loads((report / "summary.json").read_text())
+    runs = summary["simulations"]
+    assert {"regular", "irregular_p", "irregular_tension", "fault"} <= set(runs)
+    for key, run in runs.items():
+        argv = ["simulate", "--json"]
+        for item in run["set"]:
+            argv += ["--set", item]
+        assert _normalise(run["results"]) == _cli_json(capsys, argv), key
+
+
+def test_baseline_report_carries_the_thesis_statements(report):
+    summary = json.loads((report / "summary.json").read_text())
+    statements = summary["thesis_checks"]
+    assert len(statements) >= 10
+    assert all(s["verdict"] in ("agrees", "differs") for s in statements)
+    by_name = {s["statement"]: s for s in statements}
+    assert by_name["ω_h ≈ 170 rad/s (6.35)"]["verdict"] == "agrees"
+    assert summary["prediction_vs_verification"]
+    html = (report / "report.html").read_text()
+    assert "Prediction vs verification" in html and "Thesis statements" in html
+
+
+def test_unwritable_output_fails_before_computing(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["report", "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err
+    assert "--out" in err and "Traceback" not in err
+
+
+def test_failed_report_keeps_the_previous_one(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "rep"
+    out.mkdir()
+    (out / "report.html").write_text("previous")
+
+    def boom(*args, **kwargs):
+        raise RuntimeError("simulated failure")
+
+    monkeypatch.setattr("hcctrl.report.assemble.build_report", boom)
+    with pytest.raises(RuntimeError):
+        main(["report", "--out", str(out), "--quiet"])
+    assert (out / "report.html").read_text() == "previous"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]
