@@ -82,8 +82,13 @@ def _fixed_point_drag(velocity_for_drag: Callable[[float], float], factor: float
     d_max = g(0.0)
     if d_max <= 0.0 or not np.isfinite(d_max):
         return max(d_max, 0.0) if np.isfinite(d_max) else 0.0
-    # g falls with d (more drag, less velocity), so d - g(d) < 0 at 0 and > 0 at 2 g(0)
-    return brentq(lambda d: d - g(d), 0.0, 2.0 * d_max, rtol=1e-6)
+    # d - g(d) < 0 at d = 0. g usually falls with d (more drag, less velocity), so d - g(d) > 0
+    # at 2 g(0); when the cable-load mode is unstable (P control) more drag can first *raise*
+    # the forced response (the pole moves toward the axis), so widen the bracket until it holds
+    d_hi = 2.0 * d_max
+    while d_hi - g(d_hi) <= 0.0:
+        d_hi *= 4.0
+    return brentq(lambda d: d - g(d), 0.0, d_hi, rtol=1e-6)
 
 
 def predict_regular_attenuation(config: Config, lin: ServoLinearization, gains: ControllerGains,
