@@ -54,7 +54,8 @@ class DesignReport:
     cable_mode_pole : complex
         Closed-loop pole of the cable-load mode with the configured gains [rad/s].
     tension : TensionGainPoint
-        Tension-feedback limits and recommended K_I at the configured length.
+        Tension-feedback limits, recommended (K_I, K_P) and their predicted attenuation at the
+        configured length (:func:`analysis.tension_feedback.tension_design_at`).
     resonance : ResonanceMap
     tip_omega_rad_s, tip_density : ndarray
         The crane-tip spectrum used.
@@ -132,6 +133,16 @@ class DesignReport:
             "tension_integral_gain_limit": self.tension.integral_gain_upper_limit,
             "tension_integral_gain_lower_limit": self.tension.integral_gain_lower_limit,
             "tension_integral_gain_recommended": self.tension.integral_gain_recommended,
+            "tension_proportional_gain_recommended": self.tension.proportional_gain_recommended,
+            "tension_proportional_gain_limit": self.tension.proportional_gain_upper_limit,
+            "predicted_attenuation_irregular_recommended":
+                self.tension.attenuation_recommended.attenuation,
+            "predicted_attenuation_irregular_integral_only": self.tension.attenuation_integral_only,
+            "cable_mode_pole_recommended": [self.tension.mode_pole_recommended.real,
+                                            self.tension.mode_pole_recommended.imag],
+            "cable_mode_damping_ratio_recommended": self.tension.mode_damping_recommended,
+            "least_damped_pole_recommended": [self.tension.least_damped_pole_recommended.real,
+                                              self.tension.least_damped_pole_recommended.imag],
             "tension_integral_gain": self.gains.tension_integral_gain,
             "tension_proportional_gain": self.gains.tension_proportional_gain,
         }
@@ -166,7 +177,7 @@ def design(config: Config) -> DesignReport:
     irregular = predict_irregular_attenuation(config, lin, gains, w_tip, s_tip)
     mode = cable_load_mode(lift_system(config, lin, gains))
     tension = tension_design_at(config, lin, gains.kp, length_m=config.cable.length_m,
-                                proportional_gain=gains.tension_proportional_gain)
+                                tip_spectrum=(w_tip, s_tip))
     return DesignReport(
         config=config, dimensioning=dim, checks=checks, servo=lin,
         servo_tfs=servo_transfer_functions(lin), gains=gains, K_p_6dB=k_6db,

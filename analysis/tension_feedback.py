@@ -1,12 +1,17 @@
-"""Cable-tension feedback on the piston reference (thesis section 6.7).
+"""Cable-tension feedback on the piston reference (thesis section 6.7): limits and design.
 
 x_d = -z_tip/2 - K_I integral(F_c - F_c0) dt - K_P (F_c - F_c0): when the tension rises the
 reference is lowered (cable paid out). The integral acts as a dashpot c = 1/(2 K_I) in series
-with the cable spring, so it damps the cable-load mode; with an ideal servo the mode is
-critically damped near K_I = w_c/K_c. P control alone leaves that mode *negatively* damped:
-the finite stiffness of the P servo lets the cable force move the sheave with a phase lead and
-feed energy into the load (the closed-loop pole of the mode lies in the right half-plane; the
-drag adds only ~1e-4 of damping), so stiff, short cables resonate (fig. 6.15).
+with the cable spring; at wave frequencies F_c ~ M z_lo'', so -K_I integral(F_c) is
+load-velocity feedback (skyhook damping of the load) and more K_I means more attenuation, until
+the force loop F_c -> x_d -> x_p -> F_c runs out of stability margin (its poles cross the
+imaginary axis near the servo's phase crossover, ~120 rad/s for the baseline). P control alone
+leaves the cable-load mode *negatively* damped: the finite stiffness of the P servo lets the
+cable force move the sheave with a phase lead and feed energy into the load (the closed-loop
+pole lies in the right half-plane; the drag adds only ~1e-4 of damping), so stiff, short cables
+resonate (fig. 6.15). K_P adds a proportional path to the force loop: the phase lead of the PI
+zero K_I/K_P raises the upper K_I limit on stiff (short) cables, where the cable spring seen by
+the piston, 4 EA/L, is comparable with the oil spring.
 
 Stability is judged on the closed-loop poles of :func:`analysis.lift.lift_system` with zero
 drag (conservative). With K_I > 0 and no drag the loop has one neutral pole at s = 0: it
@@ -14,10 +19,24 @@ regulates force, not load position, so a constant offset of the load is undeterm
 pole is excluded from the test (drag makes it a slow stable pole). On short cables P control
 alone is unstable, so K_I has a lower as well as an upper stability limit.
 
-Recommended K_I: the gain that gives the cable-load mode the damping ratio 1/sqrt(2)
-(well damped without overdamping it: larger K_I splits the mode into two real poles, one of
-which creeps toward s = 0 and lets the load drift), but at most half the upper stability limit
-(6 dB of gain margin, as (6.37) for K_p).
+Recommended gains (the engineer's objective, :func:`tension_design_at`):
+
+* K_I maximises the predicted irregular-sea attenuation (std form 1 - sigma(z_lo)/sigma(z_tip),
+  :func:`analysis.transmissibility.predict_irregular_attenuation` with the configured crane-tip
+  spectrum) subject to a robustness margin: 2 K_I,lower <= K_I <= K_I,upper/2 (6 dB of gain
+  margin on K_I both ways, the idea of (6.37) for K_p) and a cable-load mode damping ratio of
+  at least :data:`MIN_CABLE_MODE_DAMPING`. Bounded scalar search on log K_I.
+* K_P maximises the same attenuation, with K_I re-optimised for each K_P as above, over
+  0 <= K_P <= K_P,upper/2 (6 dB on K_P, its upper limit found from the poles at the integral-only
+  K_I); it is recommended only when it raises the predicted attenuation by at least
+  :data:`MIN_PROPORTIONAL_BENEFIT` over integral-only feedback, otherwise K_P = 0 (a second
+  feedback path that buys less is not worth its sensitivity to force-sensor noise). For the
+  baseline this selects the short cables (<= 20 m), the thesis's "<= 10 m" regime.
+
+The searches hold the linearised drag at its P-only fixed point (it changes the attenuation by
+< 1e-4 for the baseline) and build the closed-loop A matrix as the exact affine combination
+A0 + K_I A_I + K_P A_P + d A_d (each gain enters the interconnection once); the chosen gains are
+then re-evaluated with the drag fixed point of :mod:`analysis.transmissibility`.
 """
 
 from __future__ import annotations
@@ -25,71 +44,96 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import control as ct
 import numpy as np
+from scipy.integrate import simpson
 from scipy.optimize import brentq, minimize_scalar
 
 from analysis.lift import (cable_load_mass, cable_load_mode, cable_stiffness, damping_ratio,
                            lift_system)
-from analysis.servo import ServoLinearization
+from analysis.sea_inputs import tip_heave_spectrum
+from analysis.servo import ServoLinearization, linearize_servo
+from analysis.loop import proportional_gain_for_margin
+from analysis.transmissibility import (AttenuationPrediction, predict_irregular_attenuation,
+                                       transmissibility)
 from hcctrl.config import Config
-from hcctrl.controller import ControllerGains
+from hcctrl.controller import ControllerGains, resolve_gains
+from hcctrl.errors import ConfigError
 
-TARGET_CABLE_MODE_DAMPING = 1.0 / math.sqrt(2.0)
+MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
+GAIN_MARGIN_FACTOR = 2.0  # 6 dB on each tension gain, as (6.37) for K_p
+MIN_PROPORTIONAL_BENEFIT = 1e-3  # attenuation K_P must add (0.1 percentage point)
 SCHEDULE_LENGTHS_M = (10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 3000.0)
 _NEUTRAL_POLE_TOLERANCE = 1e-9  # |s| below this fraction of the fastest pole counts as s = 0
+_LOG_TOLERANCE = 1e-3  # tolerance of the searches on log(gain)
 
 
-def _system(config, lin, k_p, k_i, k_pt, length_m):
-    gains = ControllerGains(kp=k_p, tension_integral_gain=k_i, tension_proportional_gain=k_pt)
-    return lift_system(config, lin, gains, length_m=length_m)
+class _LiftFamily:
+    """Closed-loop lift at one length as an exact affine family in (K_I, K_P, d).
 
-
-def _growth_rate(config, lin, k_p, k_i, k_pt, length_m) -> float:
-    """Largest real part of the closed-loop poles except the neutral one [1/s]."""
-    poles = np.linalg.eigvals(_system(config, lin, k_p, k_i, k_pt, length_m).A)
-    keep = np.abs(poles) > _NEUTRAL_POLE_TOLERANCE * np.max(np.abs(poles))
-    return float(np.max(poles[keep].real))
-
-
-def _mode_damping(config, lin, k_p, k_i, k_pt, length_m) -> float:
-    return damping_ratio(cable_load_mode(_system(config, lin, k_p, k_i, k_pt, length_m)))
-
-
-@dataclass(frozen=True)
-class TensionGainPoint:
-    """Tension-feedback design at one cable length.
-
-    Attributes
-    ----------
-    length_m : float
-        Cable length L [m].
-    omega_c_rad_s : float
-        Cable-load frequency sqrt(K_c/M) (6.3) [rad/s].
-    integral_gain_lower_limit : float
-        Smallest stable K_I [m/(N s)] (0 when P control alone is stable).
-    integral_gain_upper_limit : float
-        Largest stable K_I [m/(N s)].
-    integral_gain_recommended : float
-        Recommended K_I [m/(N s)] (module docstring).
-    mode_pole_p_only : complex
-        Closed-loop pole of the cable-load mode without tension feedback [rad/s].
-    mode_damping_p_only : float
-        Its damping ratio (negative: unstable, the mode is excited).
-    mode_pole_recommended : complex
-        The same pole with the recommended K_I [rad/s].
-    mode_damping_recommended : float
-        Its damping ratio.
+    A = A0 + K_I A_I + K_P A_P + d A_d and B = B0 + K_P B_P: every gain enters the
+    interconnection of :func:`analysis.lift.lift_system` exactly once, so four builds give the
+    family and each evaluation costs one small eigenvalue problem instead of an interconnection.
     """
 
-    length_m: float
-    omega_c_rad_s: float
-    integral_gain_lower_limit: float
-    integral_gain_upper_limit: float
-    integral_gain_recommended: float
-    mode_pole_p_only: complex
-    mode_damping_p_only: float
-    mode_pole_recommended: complex
-    mode_damping_recommended: float
+    def __init__(self, config: Config, lin: ServoLinearization, k_p: float, length_m: float):
+        k_c = cable_stiffness(config, length_m)
+        self.kp_ref = 1.0 / (2.0 * k_c)  # K_P scale: doubles the compliance of the cable
+        self.ki_ref = math.sqrt(k_c / cable_load_mass(config, length_m)) / k_c  # w_c/K_c
+
+        def build(k_i: float, k_pt: float, d: float) -> ct.StateSpace:
+            gains = ControllerGains(kp=k_p, tension_integral_gain=k_i,
+                                    tension_proportional_gain=k_pt)
+            return lift_system(config, lin, gains, length_m=length_m, drag_N_s_m=d)
+
+        one = build(self.ki_ref, 0.0, 0.0)
+        two = build(2.0 * self.ki_ref, 0.0, 0.0)
+        prop = build(self.ki_ref, self.kp_ref, 0.0)
+        drag = build(self.ki_ref, 0.0, 1.0)
+        self.labels = list(one.state_labels)
+        self.a_i = (two.A - one.A) / self.ki_ref
+        self.a_0 = one.A - self.ki_ref * self.a_i
+        self.a_p = (prop.A - one.A) / self.kp_ref
+        self.a_d = drag.A - one.A
+        self.b_0, self.b_p = one.B, (prop.B - one.B) / self.kp_ref
+        self.c, self.d_ = one.C, one.D
+
+    def system(self, k_i: float, k_pt: float, drag: float = 0.0) -> ct.StateSpace:
+        a = self.a_0 + k_i * self.a_i + k_pt * self.a_p + drag * self.a_d
+        return ct.ss(a, self.b_0 + k_pt * self.b_p, self.c, self.d_, states=self.labels)
+
+    def growth_rate(self, k_i: float, k_pt: float) -> float:
+        """Largest real part of the zero-drag closed-loop poles except s = 0 [1/s]."""
+        poles = np.linalg.eigvals(self.a_0 + k_i * self.a_i + k_pt * self.a_p)
+        keep = np.abs(poles) > _NEUTRAL_POLE_TOLERANCE * np.max(np.abs(poles))
+        return float(np.max(poles[keep].real))
+
+    def mode_damping(self, k_i: float, k_pt: float) -> float:
+        return damping_ratio(cable_load_mode(self.system(k_i, k_pt)))
+
+
+def _stable_interval(rate, scale: float) -> tuple[float, float]:
+    """Lower and upper limit of the stable gains of ``rate(k) < 0`` over k >= 0.
+
+    Bracketed on a doubling grid in units of ``scale`` and refined by Brent's method; the lower
+    limit is 0 when k = 0 is stable, the upper inf when the grid never leaves stability, both
+    nan when no grid gain is stable.
+    """
+    grid = scale * 2.0 ** np.arange(-12, 24)
+    stable = [rate(k) < 0.0 for k in grid]
+    if not any(stable):
+        return math.nan, math.nan
+    first = stable.index(True)
+    lower = 0.0
+    if rate(0.0) >= 0.0:
+        lo = 0.0 if first == 0 else grid[first - 1]
+        lower = brentq(rate, lo, grid[first], rtol=1e-6)
+    last = first
+    while last + 1 < len(grid) and stable[last + 1]:
+        last += 1
+    upper = math.inf if last + 1 == len(grid) else brentq(rate, grid[last], grid[last + 1],
+                                                          rtol=1e-6)
+    return lower, upper
 
 
 def tension_gain_limits(config: Config, lin: ServoLinearization, k_p: float, *,
@@ -110,29 +154,140 @@ def tension_gain_limits(config: Config, lin: ServoLinearization, k_p: float, *,
     proportional_gain : float
         Proportional tension gain K_P [m/N].
     """
-    scale = math.sqrt(cable_stiffness(config, length_m) / cable_load_mass(config, length_m)) \
-        / cable_stiffness(config, length_m)
-    rate = lambda k: _growth_rate(config, lin, k_p, k, proportional_gain, length_m)  # noqa: E731
-    grid = scale * 2.0 ** np.arange(-12, 24)
-    stable = [rate(k) < 0.0 for k in grid]
-    if not any(stable):
-        return math.nan, math.nan
-    first = stable.index(True)
-    lower = 0.0
-    if rate(0.0) >= 0.0:
-        lo = 0.0 if first == 0 else grid[first - 1]
-        lower = brentq(rate, lo, grid[first], rtol=1e-6)
-    last = first
-    while last + 1 < len(grid) and stable[last + 1]:
-        last += 1
-    upper = math.inf if last + 1 == len(grid) else brentq(rate, grid[last], grid[last + 1],
-                                                          rtol=1e-6)
-    return lower, upper
+    family = _LiftFamily(config, lin, k_p, length_m)
+    return _stable_interval(lambda k: family.growth_rate(k, proportional_gain), family.ki_ref)
+
+
+class _Attenuation:
+    """Std-form attenuation of the family at a fixed linearised drag (the search objective)."""
+
+    def __init__(self, family: _LiftFamily, omega: np.ndarray, density: np.ndarray,
+                 drag: float):
+        self.family, self.w, self.s, self.drag = family, omega, density, drag
+        self.m0 = simpson(density, x=omega)
+
+    def __call__(self, k_i: float, k_pt: float) -> float:
+        t = transmissibility(self.family.system(k_i, k_pt, self.drag), self.w)
+        return 1.0 - math.sqrt(simpson(np.abs(t) ** 2 * self.s, x=self.w) / self.m0)
+
+
+@dataclass(frozen=True)
+class _IntegralChoice:
+    k_i: float
+    attenuation: float
+    lower: float
+    upper: float
+
+
+def _best_integral_gain(family: _LiftFamily, objective: _Attenuation,
+                        k_pt: float) -> _IntegralChoice:
+    """K_I maximising the attenuation on the admissible interval at this K_P (nan if empty)."""
+    lower, upper = _stable_interval(lambda k: family.growth_rate(k, k_pt), family.ki_ref)
+    none = _IntegralChoice(math.nan, -math.inf, lower, upper)
+    if not np.isfinite(upper):
+        return none  # no stable K_I, or no upper limit to take a margin from
+    k_min = GAIN_MARGIN_FACTOR * lower if lower > 0.0 else 1e-6 * upper
+    k_max = upper / GAIN_MARGIN_FACTOR
+    if not k_min < k_max:
+        return none
+    zeta_gap = lambda k: family.mode_damping(k, k_pt) - MIN_CABLE_MODE_DAMPING  # noqa: E731
+    if zeta_gap(k_min) < 0.0:
+        if zeta_gap(k_max) < 0.0:
+            return none
+        k_min = brentq(zeta_gap, k_min, k_max, rtol=1e-6)
+    result = minimize_scalar(lambda x: -objective(math.exp(x), k_pt), method="bounded",
+                             bounds=(math.log(k_min), math.log(k_max)),
+                             options={"xatol": _LOG_TOLERANCE})
+    # the bounded method never evaluates the bounds themselves: compare them explicitly
+    candidates = [(-result.fun, math.exp(result.x))] + [(objective(k, k_pt), k)
+                                                        for k in (k_min, k_max)]
+    attenuation, k_i = max(candidates)
+    return _IntegralChoice(k_i, attenuation, lower, upper)
+
+
+@dataclass(frozen=True)
+class TensionGainPoint:
+    """Tension-feedback design at one cable length.
+
+    Attributes
+    ----------
+    length_m : float
+        Cable length L [m].
+    omega_c_rad_s : float
+        Cable-load frequency sqrt(K_c/M) (6.3) [rad/s].
+    integral_gain_lower_limit : float
+        Smallest stable K_I [m/(N s)] at K_P = ``proportional_gain_recommended`` (0 when the
+        loop without K_I is stable).
+    integral_gain_upper_limit : float
+        Largest stable K_I [m/(N s)] at that K_P.
+    integral_gain_recommended : float
+        Recommended K_I [m/(N s)] (module docstring); nan when no gain meets the margins.
+    proportional_gain_recommended : float
+        Recommended K_P [m/N] (0 where integral feedback alone suffices).
+    proportional_gain_upper_limit : float
+        Largest stable K_P [m/N] at the integral-only recommended K_I (bounds the K_P search).
+    mode_pole_p_only : complex
+        Closed-loop pole of the cable-load mode without tension feedback [rad/s].
+    mode_damping_p_only : float
+        Its damping ratio (negative: unstable, the mode is excited).
+    mode_pole_recommended : complex
+        The same pole with the recommended gains [rad/s].
+    mode_damping_recommended : float
+        Its damping ratio.
+    mode_damping_integral_only : float
+        Cable-load mode damping with the best integral-only K_I (K_P = 0).
+    least_damped_pole_recommended : complex
+        The least-damped non-neutral closed-loop pole with the recommended gains [rad/s]
+        (usually the force-loop pole near the servo's phase crossover).
+    attenuation_p_only : AttenuationPrediction
+        Std-form irregular prediction without tension feedback.
+    attenuation_recommended : AttenuationPrediction
+        Std-form irregular prediction with the recommended gains (drag fixed point).
+    attenuation_integral_only : float
+        Std-form prediction with the best integral-only K_I (search drag).
+    integral_gain_integral_only : float
+        That K_I [m/(N s)].
+    """
+
+    length_m: float
+    omega_c_rad_s: float
+    integral_gain_lower_limit: float
+    integral_gain_upper_limit: float
+    integral_gain_recommended: float
+    proportional_gain_recommended: float
+    proportional_gain_upper_limit: float
+    mode_pole_p_only: complex
+    mode_damping_p_only: float
+    mode_pole_recommended: complex
+    mode_damping_recommended: float
+    mode_damping_integral_only: float
+    least_damped_pole_recommended: complex
+    attenuation_p_only: AttenuationPrediction
+    attenuation_recommended: AttenuationPrediction
+    attenuation_integral_only: float
+    integral_gain_integral_only: float
+
+    @property
+    def gains(self) -> tuple[float, float]:
+        """(K_I [m/(N s)], K_P [m/N]) recommended at this length."""
+        return self.integral_gain_recommended, self.proportional_gain_recommended
+
+
+def _least_damped_pole(system: ct.StateSpace) -> complex:
+    poles = system.poles()
+    poles = poles[np.abs(poles) > _NEUTRAL_POLE_TOLERANCE * np.max(np.abs(poles))]
+    return complex(min(poles, key=damping_ratio))
 
 
 def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
-                      length_m: float, proportional_gain: float = 0.0) -> TensionGainPoint:
-    """Limits, recommended K_I and the cable-load mode poles at one cable length.
+                      length_m: float, proportional_gain: float | None = None,
+                      tip_spectrum: tuple[np.ndarray, np.ndarray] | None = None
+                      ) -> TensionGainPoint:
+    """Limits, recommended (K_I, K_P) and the cable-load mode poles at one cable length.
+
+    Criterion (module docstring): maximise the predicted irregular-sea attenuation (std form)
+    with 2 K_I,lower <= K_I <= K_I,upper/2, cable-load mode damping >= MIN_CABLE_MODE_DAMPING,
+    0 <= K_P <= K_P,upper/2, and K_P > 0 only when it adds >= MIN_PROPORTIONAL_BENEFIT.
 
     Parameters
     ----------
@@ -142,49 +297,71 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
         Position gain [m/m].
     length_m : float
         Cable length [m].
-    proportional_gain : float
-        Proportional tension gain K_P [m/N].
+    proportional_gain : float, optional
+        Hold K_P [m/N] at this value instead of recommending it (K_I is still optimised).
+    tip_spectrum : (ndarray, ndarray), optional
+        Crane-tip heave spectrum (omega [rad/s], S_tip [m^2 s/rad]); defaults to
+        :func:`analysis.sea_inputs.tip_heave_spectrum` of the config.
     """
-    lower, upper = tension_gain_limits(config, lin, k_p, length_m=length_m,
-                                       proportional_gain=proportional_gain)
-    zeta = lambda k: _mode_damping(config, lin, k_p, k, proportional_gain, length_m)  # noqa: E731
-    cap = 0.5 * upper
-    k_start = max(lower * 1.001, 1e-6 * cap)
-    if not (lower < cap):
-        recommended = math.nan
-    elif zeta(cap) >= TARGET_CABLE_MODE_DAMPING:
-        k_hi = k_start
-        while zeta(k_hi) < TARGET_CABLE_MODE_DAMPING:
-            k_hi *= 2.0
-        k_lo = max(k_hi / 2.0, k_start)
-        recommended = k_hi if k_lo == k_hi else brentq(
-            lambda k: zeta(k) - TARGET_CABLE_MODE_DAMPING, k_lo, min(k_hi, cap), rtol=1e-6)
+    w, s = tip_heave_spectrum(config) if tip_spectrum is None else tip_spectrum
+    family = _LiftFamily(config, lin, k_p, length_m)
+    p_only = predict_irregular_attenuation(config, lin, ControllerGains(kp=k_p), w, s,
+                                           length_m=length_m)
+    objective = _Attenuation(family, w, s, p_only.drag_N_s_m)
+    integral_only = _best_integral_gain(family, objective, 0.0)
+    kpt_upper = math.nan
+    if proportional_gain is not None:
+        choice, k_pt = _best_integral_gain(family, objective, proportional_gain), proportional_gain
+    elif not np.isfinite(integral_only.k_i):
+        choice, k_pt = integral_only, 0.0
     else:
-        best = minimize_scalar(lambda x: -zeta(math.exp(x)), method="bounded",
-                               bounds=(math.log(k_start), math.log(cap)))
-        recommended = math.exp(best.x)
-    p_only = cable_load_mode(_system(config, lin, k_p, 0.0, proportional_gain, length_m))
-    p_rec = (cable_load_mode(_system(config, lin, k_p, recommended, proportional_gain, length_m))
-             if np.isfinite(recommended) else complex(math.nan, math.nan))
-    omega_c = math.sqrt(cable_stiffness(config, length_m) / cable_load_mass(config, length_m))
+        kpt_upper = _stable_interval(lambda k: family.growth_rate(integral_only.k_i, k),
+                                     family.kp_ref)[1]
+        k_top = kpt_upper / GAIN_MARGIN_FACTOR if np.isfinite(kpt_upper) else family.kp_ref
+        search = minimize_scalar(
+            lambda x: -max(_best_integral_gain(family, objective, math.exp(x)).attenuation, -1.0),
+            method="bounded", bounds=(math.log(1e-3 * k_top), math.log(k_top)),
+            options={"xatol": 1e-2})
+        k_pt = math.exp(search.x)
+        choice = _best_integral_gain(family, objective, k_pt)
+        if not choice.attenuation >= integral_only.attenuation + MIN_PROPORTIONAL_BENEFIT:
+            choice, k_pt = integral_only, 0.0
+    k_i = choice.k_i
+    ok = np.isfinite(k_i)
+    if ok:
+        gains = ControllerGains(kp=k_p, tension_integral_gain=k_i, tension_proportional_gain=k_pt)
+        recommended = predict_irregular_attenuation(config, lin, gains, w, s, length_m=length_m)
+        mode = cable_load_mode(family.system(k_i, k_pt))
+        least = _least_damped_pole(family.system(k_i, k_pt))
+    else:
+        recommended = p_only
+        mode = least = complex(math.nan, math.nan)
+    p_mode = cable_load_mode(lift_system(config, lin, ControllerGains(kp=k_p), length_m=length_m))
     return TensionGainPoint(
-        length_m=length_m, omega_c_rad_s=omega_c, integral_gain_lower_limit=lower,
-        integral_gain_upper_limit=upper, integral_gain_recommended=recommended,
-        mode_pole_p_only=p_only, mode_damping_p_only=damping_ratio(p_only),
-        mode_pole_recommended=p_rec,
-        mode_damping_recommended=damping_ratio(p_rec) if np.isfinite(recommended) else math.nan)
+        length_m=length_m, omega_c_rad_s=family.ki_ref * cable_stiffness(config, length_m),
+        integral_gain_lower_limit=choice.lower, integral_gain_upper_limit=choice.upper,
+        integral_gain_recommended=k_i, proportional_gain_recommended=k_pt,
+        proportional_gain_upper_limit=kpt_upper,
+        mode_pole_p_only=p_mode, mode_damping_p_only=damping_ratio(p_mode),
+        mode_pole_recommended=mode,
+        mode_damping_recommended=damping_ratio(mode) if ok else math.nan,
+        mode_damping_integral_only=(family.mode_damping(integral_only.k_i, 0.0)
+                                    if np.isfinite(integral_only.k_i) else math.nan),
+        least_damped_pole_recommended=least, attenuation_p_only=p_only,
+        attenuation_recommended=recommended, attenuation_integral_only=integral_only.attenuation,
+        integral_gain_integral_only=integral_only.k_i)
 
 
 @dataclass(frozen=True)
 class TensionSchedule:
-    """Integral tension gain schedule over cable length.
+    """Tension gain schedule over cable length.
 
     Attributes
     ----------
     proportional_gain : float
-        K_P used throughout [m/N].
+        K_P held fixed [m/N], or nan when K_P is recommended per length.
     target_damping : float
-        Damping ratio the recommended gains aim at for the cable-load mode.
+        Minimum cable-load mode damping ratio the recommended gains respect.
     points : tuple of TensionGainPoint
         One per length, increasing.
     """
@@ -193,13 +370,46 @@ class TensionSchedule:
     target_damping: float
     points: tuple[TensionGainPoint, ...]
 
+    def recommended_gains(self, length_m: float) -> tuple[float, float]:
+        """(K_I [m/(N s)], K_P [m/N]) recommended at a scheduled length.
+
+        Raises
+        ------
+        ConfigError
+            When ``length_m`` is not one of the scheduled lengths.
+        """
+        for point in self.points:
+            if math.isclose(point.length_m, length_m, rel_tol=1e-9):
+                return point.gains
+        raise ConfigError("cable.length_m", length_m,
+                          "one of the scheduled lengths "
+                          + ", ".join(f"{p.length_m:g}" for p in self.points))
+
 
 def tension_gain_schedule(config: Config, lin: ServoLinearization, k_p: float,
                           lengths_m: tuple[float, ...] = SCHEDULE_LENGTHS_M, *,
-                          proportional_gain: float = 0.0) -> TensionSchedule:
-    """:func:`tension_design_at` over a set of cable lengths (default 10 to 3000 m)."""
+                          proportional_gain: float | None = None) -> TensionSchedule:
+    """:func:`tension_design_at` over a set of cable lengths (default 10 to 3000 m).
+
+    ``proportional_gain=None`` recommends K_P per length; a number holds it fixed.
+    """
+    spectrum = tip_heave_spectrum(config)
     points = tuple(tension_design_at(config, lin, k_p, length_m=float(length),
-                                     proportional_gain=proportional_gain)
+                                     proportional_gain=proportional_gain, tip_spectrum=spectrum)
                    for length in sorted(lengths_m))
-    return TensionSchedule(proportional_gain=proportional_gain,
-                           target_damping=TARGET_CABLE_MODE_DAMPING, points=points)
+    return TensionSchedule(
+        proportional_gain=math.nan if proportional_gain is None else proportional_gain,
+        target_damping=MIN_CABLE_MODE_DAMPING, points=points)
+
+
+def recommended_tension_gains(config: Config, length_m: float | None = None
+                              ) -> tuple[float, float]:
+    """Recommended (K_I [m/(N s)], K_P [m/N]) for the configured system at a cable length.
+
+    Uses the configured K_p (``"6dB"`` resolved by (6.37)) and the configured crane-tip
+    spectrum; ``length_m`` defaults to ``config.cable.length_m``.
+    """
+    lin = linearize_servo(config)
+    k_p = resolve_gains(config, proportional_gain_for_margin(lin)).kp
+    length = config.cable.length_m if length_m is None else length_m
+    return tension_design_at(config, lin, k_p, length_m=length).gains

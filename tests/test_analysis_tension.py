@@ -1,14 +1,24 @@
-"""Cable-tension feedback (section 6.7): sign, limits, recommended gain."""
+"""Cable-tension feedback (section 6.7): sign, stability limits, recommended (K_I, K_P)."""
+
+import math
 
 import numpy as np
 import pytest
 
+from analysis.design import design
 from analysis.lift import cable_load_mode, damping_ratio, lift_system
 from analysis.loop import proportional_gain_for_margin
+from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo
-from analysis.tension_feedback import TARGET_CABLE_MODE_DAMPING, tension_design_at
+from analysis.tension_feedback import (GAIN_MARGIN_FACTOR, MIN_CABLE_MODE_DAMPING,
+                                       MIN_PROPORTIONAL_BENEFIT, TensionSchedule,
+                                       tension_design_at)
+from analysis.transmissibility import predict_irregular_attenuation
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
+from hcctrl.errors import ConfigError
+
+LENGTHS = (10.0, 100.0, 500.0)
 
 
 @pytest.fixture(scope="module")
@@ -16,6 +26,39 @@ def setup():
     config = load_config()
     lin = linearize_servo(config)
     return config, lin, proportional_gain_for_margin(lin)
+
+
+@pytest.fixture(scope="module")
+def spectrum(setup):
+    return tip_heave_spectrum(setup[0])
+
+
+@pytest.fixture(scope="module")
+def points(setup, spectrum):
+    config, lin, k_p = setup
+    return {L: tension_design_at(config, lin, k_p, length_m=L, tip_spectrum=spectrum)
+            for L in LENGTHS}
+
+
+def _max_real(setup, length_m, k_i, k_pt=0.0):
+    """Rightmost closed-loop pole of the zero-drag lift, the neutral pole s = 0 excluded."""
+    config, lin, k_p = setup
+    gains = ControllerGains(kp=k_p, tension_integral_gain=k_i, tension_proportional_gain=k_pt)
+    poles = lift_system(config, lin, gains, length_m=length_m).poles()
+    return np.max(poles[np.abs(poles) > 1e-6].real)
+
+
+def _mode_damping(setup, length_m, k_i, k_pt=0.0):
+    config, lin, k_p = setup
+    gains = ControllerGains(kp=k_p, tension_integral_gain=k_i, tension_proportional_gain=k_pt)
+    return damping_ratio(cable_load_mode(lift_system(config, lin, gains, length_m=length_m)))
+
+
+def _attenuation(setup, spectrum, length_m, k_i, k_pt=0.0):
+    config, lin, k_p = setup
+    gains = ControllerGains(kp=k_p, tension_integral_gain=k_i, tension_proportional_gain=k_pt)
+    return predict_irregular_attenuation(config, lin, gains, *spectrum,
+                                         length_m=length_m).attenuation
 
 
 def test_p_control_alone_leaves_short_cable_mode_unstable(setup):
@@ -38,26 +81,98 @@ def test_tension_feedback_sign_pay_out_damps_opposite_sign_destabilises(setup):
     assert np.max(bad.poles().real) > 0.1
 
 
-def test_limits_bracket_stability_and_recommended_gain_damps(setup):
-    config, lin, k_p = setup
-    point = tension_design_at(config, lin, k_p, length_m=500.0)
-    lo, hi, rec = (point.integral_gain_lower_limit, point.integral_gain_upper_limit,
-                   point.integral_gain_recommended)
-    assert lo < rec <= 0.5 * hi
+@pytest.mark.parametrize("length_m", LENGTHS)
+def test_limits_are_where_closed_loop_poles_cross_the_axis(setup, points, length_m):
+    """The reported K_I limits (at the recommended K_P) bracket stability of the lift poles."""
+    p = points[length_m]
+    k_pt, lo, hi = (p.proportional_gain_recommended, p.integral_gain_lower_limit,
+                    p.integral_gain_upper_limit)
+    assert _max_real(setup, length_m, 0.98 * hi, k_pt) < 0.0 < _max_real(setup, length_m,
+                                                                         1.02 * hi, k_pt)
+    if lo > 0.0:
+        assert _max_real(setup, length_m, 1.02 * lo, k_pt) < 0.0 < _max_real(setup, length_m,
+                                                                             0.98 * lo, k_pt)
+    else:
+        assert _max_real(setup, length_m, 0.0, k_pt) < 0.0
 
-    def max_real(k):
-        poles = lift_system(config, lin, ControllerGains(kp=k_p, tension_integral_gain=k),
-                            length_m=500.0).poles()
-        return np.max(poles[np.abs(poles) > 1e-6].real)
 
-    assert max_real(0.98 * hi) < 0.0 < max_real(1.02 * hi)
-    assert point.mode_damping_p_only < 0.0
-    assert point.mode_damping_recommended == pytest.approx(TARGET_CABLE_MODE_DAMPING, abs=1e-3)
+@pytest.mark.parametrize("length_m", LENGTHS)
+def test_recommended_gains_keep_a_6db_margin_on_each_gain(setup, points, length_m):
+    """The idea of (6.37) applied to the tension gains: doubling or halving K_I, or doubling
+    K_P, keeps every closed-loop pole (s = 0 excepted) in the left half-plane."""
+    p = points[length_m]
+    k_i, k_pt = p.gains
+    assert p.integral_gain_lower_limit * GAIN_MARGIN_FACTOR * (1 - 1e-9) <= k_i
+    assert k_i <= p.integral_gain_upper_limit / GAIN_MARGIN_FACTOR * (1 + 1e-9)
+    for scaled in ((k_i, k_pt), (0.99 * GAIN_MARGIN_FACTOR * k_i, k_pt),
+                   (k_i / GAIN_MARGIN_FACTOR, k_pt), (k_i, GAIN_MARGIN_FACTOR * k_pt)):
+        assert _max_real(setup, length_m, *scaled) < 0.0
+    assert _mode_damping(setup, length_m, k_i, k_pt) >= MIN_CABLE_MODE_DAMPING
+
+
+@pytest.mark.parametrize("length_m", LENGTHS)
+def test_recommended_integral_gain_is_a_local_attenuation_optimum(setup, spectrum, points,
+                                                                 length_m):
+    """Std-form prediction (drag fixed point) at the recommended K_I is no worse than at the
+    neighbouring admissible gains, and beats P control alone."""
+    p = points[length_m]
+    k_i, k_pt = p.gains
+    best = _attenuation(setup, spectrum, length_m, k_i, k_pt)
+    assert best == pytest.approx(p.attenuation_recommended.attenuation, abs=1e-12)
+    neighbours = [f * k_i for f in (0.8, 1.25)
+                  if p.integral_gain_upper_limit / GAIN_MARGIN_FACTOR >= f * k_i
+                  >= GAIN_MARGIN_FACTOR * p.integral_gain_lower_limit]
+    assert neighbours  # at least one side is inside the admissible interval
+    for k in neighbours:
+        assert best >= _attenuation(setup, spectrum, length_m, k, k_pt) - 1e-6
+    assert best > p.attenuation_p_only.attenuation + 0.01
+
+
+def test_proportional_gain_recommended_at_10_m_damps_the_mode_p_control_leaves_unstable(
+        setup, spectrum, points):
+    """Thesis 6.7: pure integral feedback is not enough at <= 10 m. At 10 m the recommended
+    K_P > 0 alone turns the cable-load mode of the P loop from growing to decaying (so K_I
+    loses its lower stability limit) and buys more attenuation than integral feedback alone."""
+    p = points[10.0]
+    k_i, k_pt = p.gains
+    assert k_pt > 0.0
+    assert _mode_damping(setup, 10.0, 0.0, 0.0) < 0.0 < _mode_damping(setup, 10.0, 0.0, k_pt)
+    assert p.integral_gain_lower_limit == 0.0
+    integral_only = _attenuation(setup, spectrum, 10.0, p.integral_gain_integral_only)
+    assert p.attenuation_recommended.attenuation >= integral_only + MIN_PROPORTIONAL_BENEFIT
+
+
+@pytest.mark.parametrize("length_m", (100.0, 500.0))
+def test_long_cables_need_integral_feedback_only(points, length_m):
+    """Thesis 6.7: at 100 and 500 m integral tension feedback alone reaches > 98 %."""
+    p = points[length_m]
+    assert p.proportional_gain_recommended == 0.0
+    assert p.attenuation_recommended.attenuation > 0.98
 
 
 def test_upper_limit_falls_for_shorter_cables(setup):
     """Stiffer cable, more loop gain 2 K_I K_c per unit K_I: the limit drops with L."""
     config, lin, k_p = setup
-    his = [tension_design_at(config, lin, k_p, length_m=L).integral_gain_upper_limit
-           for L in (50.0, 500.0, 3000.0)]
-    assert his[0] < his[1] < his[2]
+    his = [tension_design_at(config, lin, k_p, length_m=L,
+                             proportional_gain=0.0).integral_gain_upper_limit
+           for L in (50.0, 3000.0)]
+    assert his[0] < his[1]
+
+
+def test_schedule_lookup_returns_the_gains_of_each_length(points):
+    schedule = TensionSchedule(proportional_gain=math.nan, target_damping=MIN_CABLE_MODE_DAMPING,
+                               points=tuple(points[L] for L in LENGTHS))
+    for L in LENGTHS:
+        assert schedule.recommended_gains(L) == (points[L].integral_gain_recommended,
+                                                 points[L].proportional_gain_recommended)
+    with pytest.raises(ConfigError):
+        schedule.recommended_gains(42.0)
+
+
+def test_design_json_reports_the_recommended_design(setup):
+    """`hcctrl design --json` adds K_P, the attenuation and the mode damping it predicts."""
+    d = design(setup[0]).to_json_dict()
+    assert d["tension_integral_gain_recommended"] <= d["tension_integral_gain_limit"] / 2
+    assert d["tension_proportional_gain_recommended"] >= 0.0
+    assert d["predicted_attenuation_irregular_recommended"] > d["predicted_attenuation_irregular"]
+    assert d["cable_mode_damping_ratio_recommended"] >= MIN_CABLE_MODE_DAMPING

@@ -18,16 +18,18 @@ EXAMPLE = "hcctrl design --set cable.length_m=1000 --json"
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print machine-readable JSON")
     parser.add_argument("--schedule", action="store_true",
-                        help="add the tension-gain schedule over 10-3000 m (slower, ~3 s)")
+                        help="add the tension-gain schedule over 10-3000 m (slower, ~6 s)")
 
 
 def _schedule_rows(report: DesignReport) -> list[dict]:
-    sched = tension_gain_schedule(report.config, report.servo, report.gains.kp,
-                                  proportional_gain=report.gains.tension_proportional_gain)
+    sched = tension_gain_schedule(report.config, report.servo, report.gains.kp)
     return [{"length_m": p.length_m, "omega_c_rad_s": p.omega_c_rad_s,
              "tension_integral_gain_lower_limit": p.integral_gain_lower_limit,
              "tension_integral_gain_limit": p.integral_gain_upper_limit,
              "tension_integral_gain_recommended": p.integral_gain_recommended,
+             "tension_proportional_gain_recommended": p.proportional_gain_recommended,
+             "predicted_attenuation_irregular_p_only": p.attenuation_p_only.attenuation,
+             "predicted_attenuation_irregular_recommended": p.attenuation_recommended.attenuation,
              "cable_mode_damping_ratio_p_only": p.mode_damping_p_only,
              "cable_mode_damping_ratio_recommended": p.mode_damping_recommended}
             for p in sched.points]
@@ -72,10 +74,20 @@ def _text(d: dict, schedule: list[dict] | None) -> str:
     if d["cable_mode_damping_ratio"] < 0:
         lines.append("  WARNING: the cable-load mode is unstable in the linear model "
                      "(negative damping): it will be excited; add tension feedback.")
-    lines += ["Cable-tension feedback (6.7), x_d -= K_I int(F_c - F_c0) dt",
-              row("K_I lower stability limit", d["tension_integral_gain_lower_limit"], "m/(N s)"),
-              row("K_I upper stability limit", d["tension_integral_gain_limit"], "m/(N s)"),
+    lines += ["Cable-tension feedback (6.7), x_d -= K_I int(F_c - F_c0) dt + K_P (F_c - F_c0)",
+              "  recommended: max. predicted irregular attenuation (std form) with K_I within",
+              "  [2 lower, upper/2] (6 dB), cable-load mode zeta >= 0.3, K_P <= its limit/2 and",
+              "  K_P > 0 only where it adds >= 0.1 % attenuation",
+              row("K_P recommended", d["tension_proportional_gain_recommended"], "m/N"),
+              row("K_I lower stability limit (at that K_P)",
+                  d["tension_integral_gain_lower_limit"], "m/(N s)"),
+              row("K_I upper stability limit (at that K_P)", d["tension_integral_gain_limit"],
+                  "m/(N s)"),
               row("K_I recommended", d["tension_integral_gain_recommended"], "m/(N s)"),
+              row("predicted attenuation, irregular, recommended",
+                  d["predicted_attenuation_irregular_recommended"]),
+              row("cable-load mode damping ratio, recommended",
+                  d["cable_mode_damping_ratio_recommended"]),
               "Resonance (6.3), cable mass ignored",
               row("modal frequency (2.8)", d["modal_frequency_rad_s"], "rad/s"),
               row("resonance length, regular waves", d["resonance_length_regular_m"], "m"),
@@ -83,12 +95,16 @@ def _text(d: dict, schedule: list[dict] | None) -> str:
               f"  lengths with omega_c in the half-power wave band: "
               f"{d['resonance_band_m'][0]:.0f}-{d['resonance_band_m'][1]:.0f} m"]
     if schedule:
-        lines.append("Tension-gain schedule [m/(N s)]: length, lower, upper, recommended, "
+        lines.append("Tension-gain schedule: length, K_I lower, upper, recommended [m/(N s)], "
+                     "K_P recommended [m/N], attenuation P-only, recommended (std form), "
                      "zeta P-only, zeta recommended")
         for r in schedule:
             lines.append(f"  {r['length_m']:>6.0f} m  {r['tension_integral_gain_lower_limit']:9.3g} "
                          f"{r['tension_integral_gain_limit']:9.3g} "
                          f"{r['tension_integral_gain_recommended']:9.3g} "
+                         f"{r['tension_proportional_gain_recommended']:9.3g} "
+                         f"{r['predicted_attenuation_irregular_p_only']:8.4f} "
+                         f"{r['predicted_attenuation_irregular_recommended']:8.4f} "
                          f"{r['cable_mode_damping_ratio_p_only']:8.4f} "
                          f"{r['cable_mode_damping_ratio_recommended']:6.3f}")
     return "\n".join(lines)
