@@ -180,12 +180,12 @@ def _run_table(records: list[_RunRecord]) -> Table:
             _pct(m.slack_fraction, 1), _fmt(m.snap_load_max_N / 1e3),
             f"{m.stroke_used_m:.3f}" + (" (end stop)" if m.end_stop_hit else ""),
             _pct(m.spool_max_fraction, 0),
-            f"{_fmt(m.supply_pressure_min_bar)} … {_fmt(m.supply_pressure_max_bar)}",
+            f"{m.supply_pressure_min_bar:.1f} … {m.supply_pressure_max_bar:.1f}",
             f"{m.energy_balance_error:.1e}", "stable" if m.stable else "unstable",
         ])
-    return Table(["run", "attenuation (std)", "attenuation (ampl.)", "F_c range [kN]",
-                  "slack", "snap max [kN]", "stroke ptp [m]", "spool max", "p_s range [bar]",
-                  "energy error", "judgement"], rows,
+    return Table(["run", "atten. (std)", "atten. (ampl.)", "F_c [kN]", "slack",
+                  "snap [kN]", "stroke ptp [m]", "spool max", "p_s [bar]", "energy error",
+                  "judgement"], rows,
                  "Nonlinear verification results (window after the ramp-in transient)",
                  verdict_column=10)
 

@@ -57,13 +57,21 @@ def _styles() -> dict[str, ParagraphStyle]:
 
 
 def _column_widths(t: Table, width: float) -> list[float]:
-    """Share the width by each column's typical text length (long prose columns get more)."""
-    lengths = []
+    """Column widths: each column at least fits its longest word; the rest of the width goes
+    to the columns with long text, in proportion to their typical length."""
+    char_pt = 4.9  # average glyph width of the 8 pt cell font [pt]
+    minimum, extra = [], []
     for i, head in enumerate(t.header):
-        cells = [len(str(row[i])) for row in t.rows] or [0]
-        lengths.append(max(len(head) * 0.6, min(float(np.percentile(cells, 90)), 60.0), 4.0))
-    total = sum(lengths)
-    return [width * n / total for n in lengths]
+        texts = [str(row[i]) for row in t.rows] + [head]
+        longest_word = max(len(w) for text in texts for w in (text.split() or [""]))
+        typical = float(np.percentile([len(x) for x in texts], 90))
+        minimum.append((min(longest_word, 24) + 1.5) * char_pt)
+        extra.append(max(min(typical, 70.0) * char_pt - minimum[-1], 0.0))
+    spare = width - sum(minimum)
+    if spare <= 0:
+        return [width * m / sum(minimum) for m in minimum]
+    total = sum(extra) or 1.0
+    return [m + spare * e / total for m, e in zip(minimum, extra)]
 
 
 def _table(t: Table, st: dict[str, ParagraphStyle], width: float) -> list:
