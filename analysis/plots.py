@@ -16,7 +16,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from analysis.design import DesignReport
-from analysis.tension_feedback import TensionSchedule
+from analysis.tension_feedback import GAIN_MARGIN_FACTOR, TensionSchedule
 
 
 def _new_axes(n: int = 1):
@@ -140,23 +140,30 @@ FIGURES = {"bode": plot_bode, "nyquist": plot_nyquist, "rlocus": plot_root_locus
 
 
 def plot_tension_schedule(schedule: TensionSchedule, ax: Axes | None = None) -> Figure:
-    """Integral tension-gain schedule over cable length: stability limits and recommendation."""
+    """Tension-gain schedule over cable length: K_I stability limits, the recommended K_I
+    (maximum predicted attenuation inside 6 dB margins) and, where recommended, K_P."""
     ax = _new_axes()[1][0] if ax is None else ax
     lengths = np.array([p.length_m for p in schedule.points])
     lower = np.array([p.integral_gain_lower_limit for p in schedule.points])
     upper = np.array([p.integral_gain_upper_limit for p in schedule.points])
     rec = np.array([p.integral_gain_recommended for p in schedule.points])
-    ax.fill_between(lengths, np.maximum(lower, 1e-12), upper, color="C2", alpha=0.15,
+    k_pt = np.array([p.proportional_gain_recommended for p in schedule.points])
+    floor = 0.1 * (lower[lower > 0].min() if np.any(lower > 0) else rec.min())
+    ax.fill_between(lengths, np.where(lower > 0, lower, floor), upper, color="C2", alpha=0.15,
                     label="stable $K_I$ (closed-loop poles)")
     ax.loglog(lengths, upper, "C3-", label="upper stability limit")
     if np.any(lower > 0):
         ax.loglog(lengths, np.where(lower > 0, lower, np.nan), "C1-",
                   label="lower stability limit (P alone unstable)")
     ax.loglog(lengths, rec, "C0o-",
-              label=f"recommended (cable-load mode ζ → {schedule.target_damping:.2f})")
+              label=f"recommended: max. predicted attenuation, ≤ limit/{GAIN_MARGIN_FACTOR:g}")
+    for length, k_i, kp in zip(lengths, rec, k_pt):
+        if kp > 0:
+            ax.annotate(f"$K_P$ = {kp:.3g} m/N", (length, k_i), textcoords="offset points",
+                        xytext=(8, -14), fontsize=8, color="C0")
     ax.set_xlabel("cable length L [m]")
     ax.set_ylabel("$K_I$ [m/(N s)]")
-    ax.set_title(f"Cable-tension feedback schedule, $K_P$ = {schedule.proportional_gain:g} m/N")
+    ax.set_title("Cable-tension feedback schedule (6.7)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     return ax.figure

@@ -22,7 +22,7 @@ from analysis.lift import damping_ratio
 from analysis.plots import FIGURES as DESIGN_FIGURES
 from analysis.plots import plot_tension_schedule
 from analysis.stroke import predict_stroke_irregular, predict_stroke_regular
-from analysis.tension_feedback import tension_gain_schedule
+from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
 from hcctrl import __version__
 from hcctrl.commands.sea import sea_report
 from hcctrl.commands.simulate import linearization_check, linearization_figure
@@ -99,13 +99,13 @@ def _new_figure(width: float = 8.0, height: float = 4.2) -> tuple[MplFigure, Any
 # --------------------------------------------------------------------------------------------
 
 
-def verification_specs(config: Config, recommended_k_i: float) -> list[RunSpec]:
+def verification_specs(config: Config, recommended: tuple[float, float]) -> list[RunSpec]:
     """The runs of report section 7 for the configured system.
 
     * ``regular``: regular waves, prescribed heave (the thesis's regular-wave study).
     * ``irregular_p``: the configured irregular sea, P control only.
-    * ``irregular_tension``: the same with cable-tension feedback (the configured K_I, or the
-      linear design's recommendation when the config has none).
+    * ``irregular_tension``: the same with cable-tension feedback (the configured K_I and K_P,
+      or the linear design's recommended ``(K_I, K_P)`` when the config has no K_I).
     * ``fault``: loss of supply pressure in regular waves (the configured time, else half-way).
     * ``fault_active_only`` / ``fault_active_only_balance_valve``: the same with the active
       cylinder carrying the load, without and with a balance valve (fig. 6.26).
@@ -115,7 +115,8 @@ def verification_specs(config: Config, recommended_k_i: float) -> list[RunSpec]:
     if config.vessel.motion == "prescribed":
         irregular["vessel.motion"] = "rao"
     regular = {"sea.kind": "regular", "vessel.motion": "prescribed"}
-    k_i = c.tension_integral_gain if c.tension_integral_gain > 0 else recommended_k_i
+    k_i, k_pt = ((c.tension_integral_gain, c.tension_proportional_gain)
+                 if c.tension_integral_gain > 0 else recommended)
     loss = config.supply.loss_time_s
     if loss is None:
         loss = round(FAULT_TIME_FRACTION * config.sim.duration_s, 3)
@@ -126,7 +127,8 @@ def verification_specs(config: Config, recommended_k_i: float) -> list[RunSpec]:
                 {**irregular, "controller.tension_integral_gain": 0.0,
                  "controller.tension_proportional_gain": 0.0}),
         RunSpec("irregular_tension", "Irregular sea, with cable-tension feedback",
-                {**irregular, "controller.tension_integral_gain": k_i}),
+                {**irregular, "controller.tension_integral_gain": k_i,
+                 "controller.tension_proportional_gain": k_pt}),
         RunSpec("fault", f"Loss of supply pressure at {loss:g} s (configured system)", fault),
         RunSpec("fault_active_only", "Loss of supply, active cylinder alone, no balance valve",
                 {**fault, "passive.enabled": False, "balance_valve.enabled": False}),
@@ -136,16 +138,23 @@ def verification_specs(config: Config, recommended_k_i: float) -> list[RunSpec]:
     ]
 
 
-def thesis_specs(config: Config, schedule_k_i: Callable[[float], float]) -> list[RunSpec]:
-    """Extra runs behind the thesis statements (baseline only)."""
+def thesis_specs(schedule: TensionSchedule) -> list[RunSpec]:
+    """Extra runs behind the thesis statements (baseline only); tension-feedback runs use the
+    schedule's recommended gains at their length."""
     regular = {"sea.kind": "regular", "vessel.motion": "prescribed"}
-    return [
-        *(RunSpec(f"thesis_regular_{int(length)}m", f"Regular waves, P control, {length:g} m",
-                  {**regular, "cable.length_m": length}) for length in (2000.0, 3000.0)),
-        RunSpec("thesis_irregular_p_100m", "Irregular sea, P control only, 100 m",
-                {"sea.kind": "irregular", "cable.length_m": 100.0,
-                 "controller.tension_integral_gain": 0.0}),
-    ]
+    specs = [RunSpec(f"thesis_regular_{int(length)}m", f"Regular waves, P control, {length:g} m",
+                     {**regular, "cable.length_m": length}) for length in (2000.0, 3000.0)]
+    specs.append(RunSpec("thesis_irregular_p_100m", "Irregular sea, P control only, 100 m",
+                         {"sea.kind": "irregular", "cable.length_m": 100.0,
+                          "controller.tension_integral_gain": 0.0}))
+    for length in (100.0, 10.0):
+        k_i, k_pt = schedule.recommended_gains(length)
+        specs.append(RunSpec(f"thesis_irregular_tension_{int(length)}m",
+                             f"Irregular sea, tension feedback, {length:g} m",
+                             {"sea.kind": "irregular", "cable.length_m": length,
+                              "controller.tension_integral_gain": k_i,
+                              "controller.tension_proportional_gain": k_pt}))
+    return specs
 
 
 @dataclass(frozen=True, eq=False)
@@ -275,7 +284,9 @@ def _thesis_rows(sea: dict, design: dict, records: dict[str, _RunRecord]) -> lis
     reg_amp = [r.run.metrics.attenuation_amplitude for r in regular]
     p100 = records["thesis_irregular_p_100m"].run.metrics
     p100_excited = (not p100.stable) or any(e.kind == "cable_load_mode" for e in p100.events)
-    tension = records["irregular_tension"].run.metrics.attenuation
+    tension = [records[k].run.metrics.attenuation for k in
+               ("irregular_tension", "thesis_irregular_tension_100m",
+                "thesis_irregular_tension_10m")]
     lim, lim_poles = design["K_p_limit"], design["K_p_limit_from_poles"]
     return [
         {"statement": "ω_h ≈ 170 rad/s (6.35)", "thesis": "170 rad/s",
@@ -304,9 +315,10 @@ def _thesis_rows(sea: dict, design: dict, records: dict[str, _RunRecord]) -> lis
          "thesis": "86–97 %", "hcctrl": ", ".join(_pct(a, 1) for a in reg_att)
          + " (std form); amplitude form " + ", ".join(_pct(a, 1) for a in reg_amp),
          "verdict": "agrees" if all(0.86 <= a <= 0.97 for a in reg_att) else "differs"},
-        {"statement": "irregular sea with cable-tension feedback, 500 m: > 98 %",
-         "thesis": "> 98 %", "hcctrl": _pct(tension) + " (std form)",
-         "verdict": in_range(tension, 0.98, 1.0)},
+        {"statement": "irregular sea with cable-tension feedback (500, 100, 10 m; proportional "
+                      "term where recommended): > 98 %",
+         "thesis": "> 98 %", "hcctrl": ", ".join(_pct(a) for a in tension) + " (std form)",
+         "verdict": "agrees" if all(a > 0.98 for a in tension) else "differs"},
         {"statement": "P only on a 100 m cable in irregular seas excites the cable–load mode "
                       "(fig. 6.15)", "thesis": "excited / unstable",
          "hcctrl": ("excited" if p100_excited else "not excited")
@@ -341,7 +353,7 @@ def _is_baseline(config: Config) -> bool:
 
 def step_count(config: Config) -> int:
     """Number of progress steps :func:`build_report` announces for ``config``."""
-    return 4 + len(verification_specs(config, 0.0)) + (1 if _is_baseline(config) else 0)
+    return 4 + len(verification_specs(config, (0.0, 0.0))) + (1 if _is_baseline(config) else 0)
 
 
 def build_report(config: Config, staging: Path, progress: Progress) -> tuple[Document, dict]:
@@ -367,8 +379,7 @@ def build_report(config: Config, staging: Path, progress: Progress) -> tuple[Doc
     with progress.step("linear design"):
         design = linear_design(config)
         design_json = design.to_json_dict()
-        schedule = tension_gain_schedule(config, design.servo, design.gains.kp,
-                                         proportional_gain=design.gains.tension_proportional_gain)
+        schedule = tension_gain_schedule(config, design.servo, design.gains.kp)
 
     with progress.step("sea state and crane-tip motion"):
         sea = sea_report(config)
@@ -415,14 +426,14 @@ def build_report(config: Config, staging: Path, progress: Progress) -> tuple[Doc
                             "Servo (6.33) against the nonlinear plant linearised at rest "
                             "(fig. 6.7)")
 
-    specs = verification_specs(config, design.tension.integral_gain_recommended)
+    specs = verification_specs(config, design.tension.gains)
     records: dict[str, _RunRecord] = {}
     for spec in specs:
         with progress.step(f"nonlinear run: {spec.title}"):
             records[spec.key] = _run(spec, config, figs, with_figures=True)
     if baseline:
-        with progress.step("thesis statement runs (2000 m, 3000 m, 100 m)"):
-            for spec in thesis_specs(config, lambda length: 0.0):
+        with progress.step("thesis statement runs (2000 m, 3000 m, 100 m, 10 m)"):
+            for spec in thesis_specs(schedule):
                 records[spec.key] = _run(spec, config, figs, with_figures=False)
 
     designs = {key: linear_design(records[key].config)
@@ -443,6 +454,10 @@ def build_report(config: Config, staging: Path, progress: Progress) -> tuple[Doc
              "tension_integral_gain_lower_limit": p.integral_gain_lower_limit,
              "tension_integral_gain_limit": p.integral_gain_upper_limit,
              "tension_integral_gain_recommended": p.integral_gain_recommended,
+             "tension_proportional_gain_recommended": p.proportional_gain_recommended,
+             "predicted_attenuation_irregular_p_only": p.attenuation_p_only.attenuation,
+             "predicted_attenuation_irregular_recommended":
+                 p.attenuation_recommended.attenuation,
              "cable_mode_damping_ratio_p_only": p.mode_damping_p_only,
              "cable_mode_damping_ratio_recommended": p.mode_damping_recommended}
             for p in schedule.points],
@@ -529,6 +544,9 @@ def _document(config: Config, design: Any, d: dict, schedule: Any, sea: dict,
 
     sched_rows = [[f"{p.length_m:g}", _fmt(p.integral_gain_lower_limit),
                    _fmt(p.integral_gain_upper_limit), _fmt(p.integral_gain_recommended),
+                   _fmt(p.proportional_gain_recommended),
+                   _pct(p.attenuation_p_only.attenuation),
+                   _pct(p.attenuation_recommended.attenuation),
                    _fmt(p.mode_damping_p_only, 3), _fmt(p.mode_damping_recommended, 3)]
                   for p in schedule.points]
     sections.append(Section("Cable and resonance", [
@@ -548,11 +566,21 @@ def _document(config: Config, design: Any, d: dict, schedule: Any, sea: dict,
                   f"{_fmt(d['tension_integral_gain_recommended'])} m/(N s) "
                   "(stable between "
                   f"{_fmt(d['tension_integral_gain_lower_limit'])} and "
-                  f"{_fmt(d['tension_integral_gain_limit'])})."),
+                  f"{_fmt(d['tension_integral_gain_limit'])}), K_P = "
+                  f"{_fmt(d['tension_proportional_gain_recommended'])} m/N, predicted "
+                  f"attenuation {_pct(d['predicted_attenuation_irregular_recommended'])} "
+                  f"against {_pct(d['predicted_attenuation_irregular'])} as configured. "
+                  "Sensitivity: the integral term moves the piston at K_I·ΔF, so an error of "
+                  f"1 kN in the static force F_c0 drifts the piston at "
+                  f"{_fmt(1e3 * d['tension_integral_gain_recommended'], 3)} m/s at the "
+                  "recommended gain; F_c0 must be measured or tracked accurately (e.g. a "
+                  "washed-out integrator), which the simulations, knowing F_c0 exactly, do "
+                  "not exercise."),
         design_figs["resonance"],
         Table(["L [m]", "K_I lower limit", "K_I upper limit", "K_I recommended",
+               "K_P recommended [m/N]", "predicted att., P only", "predicted att., recommended",
                "ζ mode, P only", "ζ mode, recommended"], sched_rows,
-              "Tension-feedback gain schedule [m/(N s)]"),
+              "Tension-feedback gain schedule (K_I in m/(N s))"),
         design_figs["tension_schedule"]]))
 
     blocks: list = [Paragraph(
