@@ -29,6 +29,9 @@ COMMANDS: dict[str, str] = {
 }
 
 EXIT_USAGE = 2
+DESCRIPTION = ("Control design and nonlinear verification of active hydraulic heave "
+               "compensators for offshore cranes.\nStart with `hcctrl report` (the design "
+               "report of the embedded thesis baseline).")
 
 
 class UsageError(Exception):
@@ -44,7 +47,9 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``hcctrl`` argument parser with every registered command."""
-    parser = _Parser(prog="hcctrl", description=__doc__.splitlines()[0],
+    parser = _Parser(prog="hcctrl", description=DESCRIPTION,
+                     epilog="every command takes --config FILE and repeatable --set "
+                            "section.key=value; see `hcctrl COMMAND --help`",
                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
