@@ -161,6 +161,17 @@ class SupplyConfig:
                                          "valve passes the full pump flow", gt=0.0, le=200.0)
     loss_drain_time_s: float = key("s", "time constant of the supply-line collapse to tank after "
                                    "the loss of supply pressure", gt=0.0, le=60.0)
+    monitor_trip_ratio: float = key("", "supply-pressure monitor: with the passive cylinder "
+                                    "present, the fallback to passive compensation trips when "
+                                    "p_s falls below this fraction of the reference",
+                                    gt=0.0, lt=1.0)
+    bypass_pressure_drop_bar: float = key("bar", "fallback bypass (float-centre) valve, fully "
+                                          "open: pressure drop from an active chamber to tank "
+                                          "at the design flow Q_max = A_p v_p,max of (6.21)",
+                                          gt=0.0, le=350.0)
+    bypass_opening_time_s: float = key("s", "time constant of the bypass opening (and the servo "
+                                       "spool closing) after the monitor trips", gt=0.0,
+                                       le=10.0)
 
     @property
     def pressure_Pa(self) -> float:

@@ -4,7 +4,8 @@ Every power flow of the plant is integrated as a state (:data:`sim.plant.ENERGY_
 supplied - ``pump`` (p_s q_pump), ``vessel_work`` (forces on the moving cylinder base and the
 vessel-fixed cable sheaves times the tip velocity), ``winch_work`` (payout against the tension
 plus the explicit time variation of the stored energies as L grows: K_c = EA/L, lumped cable
-mass), ``oil_compressibility_model`` (below); dissipated or leaving - servo-valve throttling, balance valve, leakage, viscous and
+mass), ``oil_compressibility_model`` (below); dissipated or leaving - servo-valve throttling,
+balance valve, the fallback bypass valve (after a supply-monitor trip), leakage, viscous and
 Coulomb friction, end-stop contact damping, drag, relief valve, the loss-of-supply drain and
 the power carried back to a pressurised tank. The stored energies (:func:`sim.plant.
 stored_energy`) are evaluated at the start and the end. The closure residual

@@ -25,18 +25,20 @@ from sim import parameters as P
 from sim.excitation import KIND_HARMONIC, Excitation, apply_ramp, hermite_midpoint, sampled_at, \
     tip_at
 from sim.plant import (A_ALPHA, A_BV_HOLD, A_END_STOP, A_FC, A_GAS_VOLUME, A_LENGTH,
-                       A_PAYOUT, A_QRELIEF, A_SPOOL_SAT, A_XD, A_XV, N_AUX, N_STATE, X_PA1,
-                       X_PA2, X_PP1, X_PP2, X_PS, X_VLO, X_VP, X_XP, X_ZLO, evaluate)
+                       A_PAYOUT, A_QRELIEF, A_SPOOL_SAT, A_XD, A_XV, N_AUX, N_STATE, X_BYPASS,
+                       X_E0, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION, X_VLO, X_VP, X_XP,
+                       X_ZLO, evaluate)
 from sim.result import CHANNELS, EVENT_KINDS
 
 RESYNC_STEPS = 4096  # phasor recurrence re-anchored to exact cos/sin this often
 EVENT_CAPACITY = 10000
 N_CHANNELS = len(CHANNELS)
 (EV_SLACK, EV_RETENSION, EV_END_STOP, EV_CAVITATION, EV_SPOOL_SATURATION, EV_SUPPLY_LOSS,
- EV_BALANCE_VALVE, EV_RELIEF_VALVE, EV_NON_FINITE, EV_UNSTABLE) = range(len(EVENT_KINDS))
+ EV_BALANCE_VALVE, EV_RELIEF_VALVE, EV_NON_FINITE, EV_UNSTABLE,
+ EV_FALLBACK_PASSIVE) = range(len(EVENT_KINDS))
 N_FLAGS = 16
 F_SLACK, F_PENDING, F_PEAK, F_PEAK_T, F_END_STOP, F_CAV, F_SAT, F_LOST, F_BV, F_RELIEF, \
-    F_UNSTABLE = range(11)
+    F_UNSTABLE, F_FALLBACK = range(12)
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,10 +138,17 @@ def _detect(t: float, x: np.ndarray, aux: np.ndarray, p: np.ndarray, flags: np.n
     flags[F_END_STOP] = 1.0 if stop else 0.0
 
     if p[P.P_ACTIVE_ENABLED] > 0.0:
+        fallback = x[X_BYPASS] > 0.0
+        if fallback and flags[F_FALLBACK] == 0.0:
+            n_ev = _emit(t, EV_FALLBACK_PASSIVE, x[X_PS], p, last, ev_t, ev_k, ev_v, n_ev,
+                         suppressed)
+            flags[F_FALLBACK] = 1.0
+        # once the fallback bypass is open, its make-up holds a chamber at tank pressure
+        # (refilled from tank, not cavitating)
         chamber = 0.0
-        if x[X_PA1] <= 0.0:
+        if not fallback and x[X_PA1] <= 0.0:
             chamber = 1.0
-        elif x[X_PA2] <= 0.0:
+        elif not fallback and x[X_PA2] <= 0.0:
             chamber = 2.0
         if chamber > 0.0 and flags[F_CAV] == 0.0:
             n_ev = _emit(t, EV_CAVITATION, chamber, p, last, ev_t, ev_k, ev_v, n_ev, suppressed)
@@ -367,8 +376,8 @@ def state_scales(params: np.ndarray) -> np.ndarray:
     pressure = max(params[P.P_SUPPLY_REFERENCE_PA], 1e5)
     scale[[X_PA1, X_PA2, X_PS]] = pressure
     scale[[X_PP1, X_PP2]] = pressure
-    scale[9] = max(params[P.P_STATIC_CABLE_FORCE_N], 1.0)
-    scale[10:] = 1e6
+    scale[X_TENSION] = max(params[P.P_STATIC_CABLE_FORCE_N], 1.0)
+    scale[X_E0:] = 1e6
     return scale
 
 

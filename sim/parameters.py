@@ -85,6 +85,11 @@ class PlantParameters:
     relief_gain_m3_s_Pa: float
     loss_time_s: float  # inf = never
     drain_gain_m3_s_Pa: float
+    # fault reaction: supply monitor and fallback bypass (section 6.8.2)
+    fallback_fitted: float  # 1 with the passive cylinder present (it then carries the load)
+    monitor_trip_Pa: float  # the monitor trips when p_s falls below this
+    bypass_gain: float  # fully open bypass: q = gain shape(dp), chamber <-> tank, (6.18) form
+    bypass_opening_time_s: float
     # controller (6.1, section 6.7)
     kp: float
     tension_integral_gain: float
@@ -206,6 +211,11 @@ def plant_parameters(config: Config, gains: ControllerGains) -> PlantParameters:
         relief_gain_m3_s_Pa=pump_max / (sup.relief_overpressure_bar * BAR),
         loss_time_s=math.inf if sup.loss_time_s is None else sup.loss_time_s,
         drain_gain_m3_s_Pa=1.0 / (line_beta_over_v * sup.loss_drain_time_s),
+        fallback_fitted=float(pas.enabled),
+        monitor_trip_Pa=sup.monitor_trip_ratio * sup.pressure_Pa,
+        bypass_gain=dim.q_max_m3_s / orifice_shape(sup.bypass_pressure_drop_bar * BAR,
+                                                   sim.orifice_transition_bar * BAR),
+        bypass_opening_time_s=sup.bypass_opening_time_s,
         kp=gains.kp,
         tension_integral_gain=gains.tension_integral_gain,
         tension_proportional_gain=gains.tension_proportional_gain,

@@ -4,9 +4,10 @@ connected as in fig. 6.1 / 6.2.
 State vector (indices ``X_*``): piston position and velocity relative to the vessel, load
 position (relative to its static position at t = 0) and velocity, active chamber pressures
 (gauge), passive gas pressures (absolute), supply-line pressure (gauge), the integral of the
-cable-force deviation (tension feedback), and one integrator per energy flow of the audit
-(``X_E_*``, [J]). ``evaluate`` also fills an auxiliary vector (``A_*``) with the algebraic
-quantities the recorder and the event detector need.
+cable-force deviation (tension feedback), the opening of the fallback bypass valve (0..1), and
+one integrator per energy flow of the audit (``X_E_*``, [J]). ``evaluate`` also fills an
+auxiliary vector (``A_*``) with the algebraic quantities the recorder and the event detector
+need.
 
 The crane-tip kinematics (z, z', z'') are an input (a flow source in bond-graph terms): the
 caller evaluates the tip motion and passes it in, so the same ``evaluate`` serves the
@@ -24,20 +25,22 @@ from sim.components.gas import gas_energy, gas_pressure_rate
 from sim.components.hydraulics import oil_energy, oil_pressure_rate
 from sim.components.mechanics import (cable_force, end_stop_energy, end_stop_force,
                                       karnopp_friction, morison_drag)
-from sim.components.supply import relief_flow, swashplate_fraction
+from sim.components.supply import (bypass_opening_rate, monitor_tripped, relief_flow,
+                                   swashplate_fraction)
 from sim.components.valve import balance_valve_holding, chamber_port_flow, orifice_flow
 
 # --- state indices -------------------------------------------------------------------------
-X_XP, X_VP, X_ZLO, X_VLO, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION = range(10)
+X_XP, X_VP, X_ZLO, X_VLO, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION, X_BYPASS = range(11)
 ENERGY_FLOWS: tuple[str, ...] = (
     "pump", "vessel_work", "winch_work", "oil_compressibility_model",  # supplied
-    "valve_throttling", "balance_valve", "leakage", "friction_viscous", "friction_coulomb",
-    "end_stop", "drag", "relief", "supply_drain", "tank_return",  # leaving it
+    "valve_throttling", "balance_valve", "bypass_valve", "leakage", "friction_viscous",
+    "friction_coulomb", "end_stop", "drag", "relief", "supply_drain", "tank_return",  # leaving
 )
 N_SUPPLIED = 4
-X_E0 = 10  # first energy integrator
-(X_E_PUMP, X_E_VESSEL, X_E_WINCH, X_E_MODEL, X_E_THROTTLE, X_E_BALANCE, X_E_LEAK, X_E_VISC,
- X_E_COUL, X_E_END_STOP, X_E_DRAG, X_E_RELIEF, X_E_DRAIN, X_E_TANK) = range(X_E0, X_E0 + 14)
+X_E0 = 11  # first energy integrator
+(X_E_PUMP, X_E_VESSEL, X_E_WINCH, X_E_MODEL, X_E_THROTTLE, X_E_BALANCE, X_E_BYPASS, X_E_LEAK,
+ X_E_VISC, X_E_COUL, X_E_END_STOP, X_E_DRAG, X_E_RELIEF, X_E_DRAIN,
+ X_E_TANK) = range(X_E0, X_E0 + 15)
 N_STATE = X_E0 + len(ENERGY_FLOWS)
 
 # --- auxiliary outputs ---------------------------------------------------------------------
@@ -87,7 +90,17 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     x_d = piston_reference(z_tip, force_error, x[X_TENSION], p[P.P_TENSION_INTEGRAL_GAIN],
                            p[P.P_TENSION_PROPORTIONAL_GAIN])
     x_v_max = p[P.P_SPOOL_MAX_M]
-    x_v = spool_command(p[P.P_KP], x_d, x_p, x_v_max, p[P.P_SPOOL_OFFSET_M])
+    active = p[P.P_ACTIVE_ENABLED] > 0.0
+    # fault reaction (section 6.8.2): with the passive cylinder present, the supply monitor
+    # trips below its threshold (latched through the bypass state); the spool is then driven
+    # to its centre as the bypass opens, and the active piston floats with the passive one
+    bypass = min(max(x[X_BYPASS], 0.0), 1.0)
+    tripped = active and monitor_tripped(p[P.P_FALLBACK_FITTED] > 0.0, max(x[X_PS], 0.0),
+                                         p[P.P_MONITOR_TRIP_PA], bypass)
+    x_v = 0.0  # no active cylinder: no valve (the channel stays 0)
+    if active:
+        x_v = (1.0 - bypass) * spool_command(p[P.P_KP], x_d, x_p, x_v_max,
+                                             p[P.P_SPOOL_OFFSET_M])
 
     # passive gas cylinder (6.14-6.16)
     f_passive = 0.0
@@ -118,7 +131,8 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     q_tank = 0.0
     bv_hold = 0.0
     model_power = 0.0
-    if p[P.P_ACTIVE_ENABLED] > 0.0:
+    bypass_loss = 0.0
+    if active:
         alpha = swashplate_fraction(p_s, p[P.P_SUPPLY_REFERENCE_PA],
                                     p[P.P_SWASHPLATE_GAIN_PER_PA], lost)
         q_pump = alpha * p[P.P_PUMP_FLOW_MAX_M3_S]
@@ -142,6 +156,12 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
         if balance and (balance_valve_holding(g_pos, p_s, p_a1, crack)
                         or balance_valve_holding(g_neg, p_t, p_a1, crack)):
             bv_hold = 1.0
+        # fallback bypass (float centre): both chambers to tank, which also makes up the oil an
+        # expanding chamber draws (anti-cavitation)
+        g_by = bypass * p[P.P_BYPASS_GAIN]
+        q_b1 = orifice_flow(g_by, p_t - p_a1, dp_tr)
+        q_b2 = orifice_flow(g_by, p_t - p_a2, dp_tr)
+        bypass_loss = (p_t - p_a1) * q_b1 + (p_t - p_a2) * q_b2
 
         # chambers (6.25-6.26)
         a_1, a_2 = p[P.P_AREA_A1_M2], p[P.P_AREA_A2_M2]
@@ -150,10 +170,10 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
         beta = p[P.P_BETA_PA]
         v_1 = p[P.P_VOLUME_A10_M3] + a_1 * x_p
         v_2 = p[P.P_VOLUME_A20_M3] - a_2 * x_p
-        dp_a1 = oil_pressure_rate(x[X_PA1], v_1, q_s1 + q_t1 - q_int - c_em * p_a1 - a_1 * v_p,
-                                  beta)
-        dp_a2 = oil_pressure_rate(x[X_PA2], v_2, q_s2 + q_t2 + q_int - c_em * p_a2 + a_2 * v_p,
-                                  beta)
+        dp_a1 = oil_pressure_rate(x[X_PA1], v_1,
+                                  q_s1 + q_t1 + q_b1 - q_int - c_em * p_a1 - a_1 * v_p, beta)
+        dp_a2 = oil_pressure_rate(x[X_PA2], v_2,
+                                  q_s2 + q_t2 + q_b2 + q_int - c_em * p_a2 + a_2 * v_p, beta)
         leak_power = q_int * (p_a1 - p_a2) + c_em * (p_a1 * p_a1 + p_a2 * p_a2)
         f_active = p_a1 * a_1 - p_a2 * a_2
         # (6.25)-(6.26) with constant beta store V p^2/2beta but exchange only -p V' with the
@@ -164,7 +184,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
         q_valve = q_s1 + q_s2
         dp_s = oil_pressure_rate(x[X_PS], p[P.P_LINE_VOLUME_M3],
                                  q_pump - q_valve - q_relief - q_drain, beta)
-        q_tank = -(q_t1 + q_t2) + q_relief + q_drain
+        q_tank = -(q_t1 + q_t2 + q_b1 + q_b2) + q_relief + q_drain
 
     # sheave (6.6) in the vessel frame, with Karnopp friction and end stops
     viscous = p[P.P_VISCOUS_N_S_M] * v_p
@@ -195,6 +215,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     dx[X_PP2] = dp_p2
     dx[X_PS] = dp_s
     dx[X_TENSION] = force_error
+    dx[X_BYPASS] = bypass_opening_rate(tripped, bypass, p[P.P_BYPASS_OPENING_TIME_S])
 
     # energy flows [W]
     f_cylinders = f_passive + f_active - viscous + f_friction + f_stop
@@ -207,6 +228,7 @@ def evaluate(t: float, x: np.ndarray, p: np.ndarray, z_tip: float, v_tip: float,
     dx[X_E_MODEL] = model_power
     dx[X_E_THROTTLE] = throttling
     dx[X_E_BALANCE] = balance_loss
+    dx[X_E_BYPASS] = bypass_loss
     dx[X_E_LEAK] = leak_power
     dx[X_E_VISC] = viscous * v_p
     dx[X_E_COUL] = -f_friction * v_p

@@ -25,7 +25,7 @@ CHANNELS: tuple[str, ...] = (
 # Event kinds the plant reports (the contract's list).
 EVENT_KINDS: tuple[str, ...] = (
     "slack", "retension", "end_stop", "cavitation", "spool_saturation", "supply_loss",
-    "balance_valve", "relief_valve", "non_finite", "unstable",
+    "balance_valve", "relief_valve", "non_finite", "unstable", "fallback_passive",
 )
 
 

@@ -114,6 +114,9 @@ def _detail(kind: str, value: float, f_c0: float) -> str:
         return f"spool at its limit x_v = {value * 1e3:+.2f} mm"
     if kind == "supply_loss":
         return f"pump stopped, supply line drains to tank (p_s = {value / 1e5:.1f} bar)"
+    if kind == "fallback_passive":
+        return (f"supply monitor tripped at p_s = {value / 1e5:.1f} bar: servo valve to centre, "
+                "bypass opens the active chambers to tank, passive compensation")
     if kind == "balance_valve":
         return f"balance valve holds the load (p_a1 = {value / 1e5:.1f} bar)"
     if kind == "relief_valve":

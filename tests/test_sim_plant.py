@@ -158,6 +158,7 @@ def test_loss_of_supply_without_balance_valve_runs_away_fig_6_26(base):
     cfg, r = _loss(base, passive=False, balance=False)
     kinds = [e.kind for e in r.events]
     assert "supply_loss" in kinds and "end_stop" in kinds and "cavitation" in kinds
+    assert "fallback_passive" not in kinds  # no passive cylinder: no fallback is fitted
     x = r.series["piston_position_m"]
     assert x[-1] < -0.95 * cfg.active.stroke_m / 2
     assert x.min() > -cfg.active.stroke_m / 2 - 0.01  # the stop holds within 1 cm
@@ -170,7 +171,8 @@ def test_loss_of_supply_with_balance_valve_locks_fig_6_26(base):
     x = r.series["piston_position_m"]
     after = r.time_s >= 2.0
     assert np.ptp(x[after]) < 0.01
-    assert "balance_valve" in [e.kind for e in r.events]
+    kinds = [e.kind for e in r.events]
+    assert "balance_valve" in kinds and "fallback_passive" not in kinds
 
 
 def test_loss_of_supply_with_passive_falls_back_to_passive(base):
@@ -179,6 +181,39 @@ def test_loss_of_supply_with_passive_falls_back_to_passive(base):
     cfg, r = _loss(base, passive=True, balance=False)
     assert abs(r.series["piston_position_m"]).max() < 0.05
     assert "end_stop" not in [e.kind for e in r.events]
+
+
+def test_supply_monitor_trips_centres_spool_and_drains_chambers_section_6_8_2(base):
+    """Fault reaction with the passive cylinder present: the monitor trips when p_s falls below
+    monitor_trip_ratio x 350 bar (the line drains with loss_drain_time_s, so p_s = p_ref
+    exp(-t/tau) crosses 50 % after tau ln 2 = 35 ms), the spool goes to its centre as the
+    bypass opens (time constant 0.1 s) and both chambers drain to tank through it."""
+    cfg, r = _loss(base, passive=True, balance=False)
+    fallback = [e for e in r.events if e.kind == "fallback_passive"]
+    loss = next(e.time_s for e in r.events if e.kind == "supply_loss")
+    assert len(fallback) == 1
+    tau = cfg.supply.loss_drain_time_s
+    trip = loss + tau * math.log(1.0 / cfg.supply.monitor_trip_ratio)
+    assert fallback[0].time_s == pytest.approx(trip, abs=2 * cfg.sim.dt_s + 1e-3)
+    settled = r.time_s >= fallback[0].time_s + 10 * cfg.supply.bypass_opening_time_s
+    assert np.max(np.abs(r.series["spool_position_m"][settled])) < 1e-6 * cfg.valve.spool_max_m
+    for chamber in ("p_a1_Pa", "p_a2_Pa"):
+        assert np.max(r.series[chamber][settled]) < 0.5e5  # at tank (0 bar gauge)
+    assert "cavitation" not in [e.kind for e in r.events]  # the bypass makes up the oil
+    assert r.energy["bypass_valve"] > 0.0
+    assert r.energy_balance_error < 1e-3
+
+
+def test_without_active_cylinder_the_spool_channel_is_zero(base):
+    """Contract: the channels of an absent component are constant 0: no valve, no spool."""
+    from sim.metrics import compute_metrics
+
+    cfg = base.replace(**{"active.enabled": False, "sim.duration_s": 70.0})
+    r = run_simulation(cfg, GAINS, _regular())
+    assert np.all(r.series["spool_position_m"] == 0.0)
+    assert compute_metrics(r).spool_max_fraction == 0.0
+    assert "spool_saturation" not in [e.kind for e in r.events]
+    assert np.ptp(r.series["piston_position_m"]) > 0.1  # the passive sheave does move
 
 
 def test_non_finite_state_is_reported_not_raised(base):

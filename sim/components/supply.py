@@ -1,5 +1,14 @@
-"""Supply: variable-displacement pump with a proportional swashplate loop, relief valve and the
-loss-of-supply drain (section 6.9, 6.8.2)."""
+"""Supply: variable-displacement pump with a proportional swashplate loop, relief valve, the
+loss-of-supply drain and the fault reaction to it (section 6.9, 6.8.2).
+
+Fault reaction: a supply-pressure monitor trips when p_s falls below a fraction of the
+reference. With the passive cylinder present (it holds the static load), the trip centres the
+servo spool and opens a float-centre bypass that connects both active chambers to tank (with
+anti-cavitation make-up), so that the active piston follows the passive cylinder freely: the
+compensator falls back to passive compensation. The bypass opening s (0..1) is a plant state;
+it rises with a first-order opening time once tripped and never closes again, which latches
+the trip. Without a passive cylinder no fallback is fitted: the active cylinder carries the
+load, and only a balance valve can hold it (fig. 6.26)."""
 
 from __future__ import annotations
 
@@ -20,3 +29,18 @@ def swashplate_fraction(p_supply_Pa: float, p_reference_Pa: float, gain_per_Pa: 
 def relief_flow(p_Pa: float, crack_Pa: float, gain_m3_s_Pa: float) -> float:
     """Relief valve flow to tank, linear above the crack pressure [m^3/s]."""
     return gain_m3_s_Pa * max(p_Pa - crack_Pa, 0.0)
+
+
+@njit(cache=True)
+def monitor_tripped(fitted: bool, p_supply_Pa: float, trip_Pa: float, opening: float) -> bool:
+    """Supply-pressure monitor: True once p_s < ``trip_Pa``, latched while the bypass is open
+    (``opening`` > 0); never True when no fallback is fitted."""
+    return fitted and (opening > 0.0 or p_supply_Pa < trip_Pa)
+
+
+@njit(cache=True)
+def bypass_opening_rate(tripped: bool, opening: float, opening_time_s: float) -> float:
+    """ds/dt of the bypass opening s: (1 - s) / tau after the trip, 0 before [1/s]."""
+    if tripped:
+        return (1.0 - opening) / opening_time_s
+    return 0.0
