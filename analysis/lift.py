@@ -23,22 +23,9 @@ import numpy as np
 from analysis.servo import ServoLinearization, servo_state_space
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import cable_load_mass, cable_stiffness
 
 LOAD_STATES = ("z_lo", "v_lo")
-
-
-def cable_stiffness(config: Config, length_m: float | None = None) -> float:
-    """Cable spring K_c = EA/L, (6.2) [N/m]."""
-    length = config.cable.length_m if length_m is None else length_m
-    return config.cable.ea_N / length
-
-
-def cable_load_mass(config: Config, length_m: float | None = None, *,
-                    include_cable_mass: bool = True) -> float:
-    """Mass of the cable-load mode, M_lo + A_lo (+ M_c(L) as in (6.3)) [kg]."""
-    length = config.cable.length_m if length_m is None else length_m
-    cable = config.cable.mass_per_length_kg_m * length if include_cable_mass else 0.0
-    return config.load.mass_kg + config.load.added_mass_kg + cable
 
 
 def lift_system(config: Config, lin: ServoLinearization, gains: ControllerGains, *,

@@ -29,6 +29,57 @@ def static_cable_force(config: Config, length_m: float | None = None) -> float:
     return (load.mass_kg + cable_mass - load.water_density_kg_m3 * load.volume_m3) * G
 
 
+def cable_stiffness(config: Config, length_m: float | None = None) -> float:
+    """Cable spring K_c = EA / L, (6.2) [N/m].
+
+    Parameters
+    ----------
+    config : Config
+    length_m : float, optional
+        Unstretched cable length L [m]; defaults to ``config.cable.length_m``.
+    """
+    length = config.cable.length_m if length_m is None else length_m
+    return config.cable.ea_N / length
+
+
+def cable_load_mass(config: Config, length_m: float | None = None, *,
+                    include_cable_mass: bool = True) -> float:
+    """Mass of the cable-load mode M = M_lo + A_lo + M_c(L), (6.3)-(6.4) [kg].
+
+    Load mass, hydrodynamic added mass and (unless ``include_cable_mass`` is False, as the
+    thesis's resonance estimate of section 6.8.1) the cable mass mu L lumped with the load.
+
+    Parameters
+    ----------
+    config : Config
+    length_m : float, optional
+        Cable length L [m]; defaults to ``config.cable.length_m``.
+    include_cable_mass : bool
+        Add mu L.
+    """
+    length = config.cable.length_m if length_m is None else length_m
+    cable = config.cable.mass_per_length_kg_m * length if include_cable_mass else 0.0
+    return config.load.mass_kg + config.load.added_mass_kg + cable
+
+
+def cable_load_frequency(config: Config, length_m: float | None = None, *,
+                         include_cable_mass: bool = True) -> float:
+    """Natural frequency of the load on the cable spring, omega_c = sqrt(K_c / M) [rad/s].
+
+    K_c from (6.2) (:func:`cable_stiffness`), M from :func:`cable_load_mass`.
+
+    Parameters
+    ----------
+    config : Config
+    length_m : float, optional
+        Cable length L [m]; defaults to ``config.cable.length_m``.
+    include_cable_mass : bool
+        Lump the cable mass mu L with the load (False: the thesis's section 6.8.1 estimate).
+    """
+    return math.sqrt(cable_stiffness(config, length_m)
+                     / cable_load_mass(config, length_m, include_cable_mass=include_cable_mass))
+
+
 @dataclass(frozen=True)
 class Dimensioning:
     """Active cylinder, valve and damping sizes derived from the requirements.

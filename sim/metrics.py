@@ -32,9 +32,9 @@ from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
+from hcctrl.dimensioning import cable_load_frequency
 from sim.result import Event
-from sim.spectra import (analysis_window, cable_load_band, cable_load_frequency,
-                         load_velocity_spectrum)
+from sim.spectra import analysis_window, cable_load_band, load_velocity_spectrum
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult

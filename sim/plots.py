@@ -15,7 +15,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from sim.spectra import Spectrum, cable_load_band, cable_load_frequency, load_velocity_spectrum
+from hcctrl.dimensioning import cable_load_frequency
+from sim.spectra import Spectrum, cable_load_band, load_velocity_spectrum
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult

@@ -15,7 +15,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy.signal import welch
 
-from hcctrl.config import Config
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult
@@ -124,22 +123,6 @@ def analysis_window(result: SimulationResult) -> np.ndarray:
     for name in ("tip_heave_m", "load_position_m", "cable_force_N", "load_velocity_m_s"):
         mask &= np.isfinite(result.series[name])
     return mask
-
-
-def cable_load_frequency(config: Config, length_m: float) -> float:
-    """Natural frequency of the load on the cable spring, omega_c = sqrt(K_c / M) [rad/s].
-
-    K_c = EA / L (6.2); M = M_lo + A_lo (load and added mass). The cable mass is ignored, as the
-    thesis does for resonance (section 6.8.1).
-
-    Parameters
-    ----------
-    config : Config
-    length_m : float
-        Unstretched cable length L [m].
-    """
-    k_c = config.cable.ea_N / length_m  # (6.2)
-    return math.sqrt(k_c / (config.load.mass_kg + config.load.added_mass_kg))
 
 
 def cable_load_band(omega_c_rad_s: float) -> tuple[float, float]:

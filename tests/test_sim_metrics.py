@@ -18,12 +18,12 @@ import pytest
 
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
-from hcctrl.dimensioning import static_cable_force
+from hcctrl.dimensioning import cable_load_frequency, static_cable_force
 from sim.metrics import GROWTH_LIMIT, MODE_GROWTH_LIMIT, compute_metrics
 from sim.output import prepare_output_directory, write_run_outputs, write_timeseries_csv
 from sim.plots import RUN_FIGURES, save_run_figures
 from sim.result import CHANNELS, Event, SimulationResult
-from sim.spectra import cable_load_frequency, load_velocity_spectrum, welch_spectrum
+from sim.spectra import load_velocity_spectrum, welch_spectrum
 
 BASE = load_config(None, [])
 W_WAVE = 2.0 * math.pi / 6.0  # T = 6 s
@@ -93,6 +93,16 @@ def test_statistics_use_only_the_analysis_window():
 def test_cable_load_frequency_resonates_with_6_s_waves_at_1289_m():
     """Section 6.8.1: omega_c = sqrt(EA/(L M)) equals 2 pi / 6 s at L ~ 1289 m (100 t)."""
     assert cable_load_frequency(BASE, 1289.0) == pytest.approx(W_WAVE, rel=1e-3)
+
+
+def test_cable_load_frequency_lumps_the_cable_mass_with_the_load_6_3():
+    """(6.3): a cable of mass mu L lowers omega_c by sqrt(M / (M + mu L)); 10 kg/m x 1289 m on
+    100 t is a 12.9 % heavier mode; the section 6.8.1 estimate (cable mass ignored) stays."""
+    heavy = BASE.replace(**{"cable.mass_per_length_kg_m": 10.0})
+    ratio = cable_load_frequency(heavy, 1289.0) / cable_load_frequency(BASE, 1289.0)
+    assert ratio == pytest.approx(1.0 / math.sqrt(1.0 + 12890.0 / 1.0e5), rel=1e-12)
+    assert cable_load_frequency(heavy, 1289.0, include_cable_mass=False) == pytest.approx(
+        W_WAVE, rel=1e-3)
 
 
 def test_welch_spectrum_integrates_to_the_variance_and_peaks_at_the_tone():
