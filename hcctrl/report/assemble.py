@@ -38,6 +38,7 @@ FIGURE_DPI = 110
 ATTENUATION_TOLERANCE = 0.03  # |predicted - measured| that still "agrees" [fraction]
 STROKE_TOLERANCE = 0.15  # relative stroke difference that still "agrees"
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
+FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
 
 
 @dataclass(frozen=True)
@@ -51,8 +52,7 @@ class RunSpec:
 
 def _set_args(overrides: dict[str, Any]) -> list[str]:
     """``--set`` strings reproducing ``overrides`` on the command line."""
-    return [f"{k}={json.dumps(v) if isinstance(v, str) else json.dumps(v)}"
-            for k, v in overrides.items()]
+    return [f"{k}={json.dumps(v)}" for k, v in overrides.items()]  # JSON scalars are TOML
 
 
 def _fmt(value: float | None, digits: int = 4) -> str:
@@ -106,7 +106,8 @@ def verification_specs(config: Config, recommended: tuple[float, float]) -> list
     * ``irregular_p``: the configured irregular sea, P control only.
     * ``irregular_tension``: the same with cable-tension feedback (the configured K_I and K_P,
       or the linear design's recommended ``(K_I, K_P)`` when the config has no K_I).
-    * ``fault``: loss of supply pressure in regular waves (the configured time, else half-way).
+    * ``fault``: loss of supply pressure in regular waves (the configured time, else half-way),
+      judged over a window that starts :data:`FAULT_SETTLE_S` after the loss.
     * ``fault_active_only`` / ``fault_active_only_balance_valve``: the same with the active
       cylinder carrying the load, without and with a balance valve (fig. 6.26).
     """
@@ -120,7 +121,11 @@ def verification_specs(config: Config, recommended: tuple[float, float]) -> list
     loss = config.supply.loss_time_s
     if loss is None:
         loss = round(FAULT_TIME_FRACTION * config.sim.duration_s, 3)
-    fault = {**regular, "supply.loss_time_s": loss}
+    # The fault runs are judged on the faulted state: their analysis window starts
+    # FAULT_SETTLE_S after the loss (or as configured, if later).
+    window_start = max(config.sim.transient_s,
+                       min(loss + FAULT_SETTLE_S, 0.5 * (loss + config.sim.duration_s)))
+    fault = {**regular, "supply.loss_time_s": loss, "sim.transient_s": round(window_start, 3)}
     return [
         RunSpec("regular", "Regular waves, P control", regular),
         RunSpec("irregular_p", "Irregular sea, P control only",
@@ -195,7 +200,7 @@ def _run_table(records: list[_RunRecord]) -> Table:
     return Table(["run", "atten. (std)", "atten. (ampl.)", "F_c [kN]", "slack",
                   "snap [kN]", "stroke ptp [m]", "spool max", "p_s [bar]", "energy error",
                   "judgement"], rows,
-                 "Nonlinear verification results (window after the ramp-in transient)",
+                 "Nonlinear verification results (each run over its analysis window)",
                  verdict_column=10)
 
 
@@ -596,8 +601,9 @@ def _document(config: Config, design: Any, d: dict, schedule: Any, sea: dict,
         for e in events:
             kinds[e.kind] = kinds.get(e.kind, 0) + 1
         blocks.append(Paragraph(
-            f"{s.title} — hcctrl simulate " + " ".join(f"--set {a}" for a in _set_args(
-                s.overrides)) + ". Events: "
+            f"{s.title} (analysis window {r.config.sim.transient_s:g}–"
+            f"{r.config.sim.duration_s:g} s) — hcctrl simulate "
+            + " ".join(f"--set {a}" for a in _set_args(s.overrides)) + ". Events: "
             + (", ".join(f"{k} ×{n}" for k, n in kinds.items()) if kinds else "none") + "."))
         blocks.extend(r.figures)
     sections.append(Section("Nonlinear verification", blocks))
