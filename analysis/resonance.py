@@ -14,17 +14,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from hcctrl.config import Config
+from hcctrl.dimensioning import cable_load_frequency
 
 HALF_POWER = 0.5
 
 
 def cable_natural_frequency(config: Config, length_m: np.ndarray | float, *,
                             include_cable_mass: bool = True) -> np.ndarray:
-    """w_c = sqrt(EA / (L (M_lo + A_lo + mu L))), (6.3) [rad/s]."""
-    length = np.asarray(length_m, dtype=float)
-    mu = config.cable.mass_per_length_kg_m if include_cable_mass else 0.0
-    mass = config.load.mass_kg + config.load.added_mass_kg + mu * length
-    return np.sqrt(config.cable.ea_N / (length * mass))
+    """w_c = sqrt(EA / (L (M_lo + A_lo + mu L))), (6.3) [rad/s], on an array of lengths."""
+    return np.asarray(cable_load_frequency(config, np.asarray(length_m, dtype=float),
+                                           include_cable_mass=include_cable_mass))
 
 
 def resonance_length(config: Config, omega_rad_s: float, *, include_cable_mass: bool = True) -> float:

@@ -9,7 +9,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from hcctrl.config import Config
+
+ArrayOrFloat = float | np.ndarray  # cable quantities accept one length or an array
 
 G = 9.81  # gravitational acceleration [m/s^2]
 
@@ -29,21 +33,21 @@ def static_cable_force(config: Config, length_m: float | None = None) -> float:
     return (load.mass_kg + cable_mass - load.water_density_kg_m3 * load.volume_m3) * G
 
 
-def cable_stiffness(config: Config, length_m: float | None = None) -> float:
+def cable_stiffness(config: Config, length_m: ArrayOrFloat | None = None) -> ArrayOrFloat:
     """Cable spring K_c = EA / L, (6.2) [N/m].
 
     Parameters
     ----------
     config : Config
     length_m : float, optional
-        Unstretched cable length L [m]; defaults to ``config.cable.length_m``.
+        Unstretched cable length L [m] (scalar or array); defaults to ``config.cable.length_m``.
     """
-    length = config.cable.length_m if length_m is None else length_m
+    length = config.cable.length_m if length_m is None else np.asarray(length_m, float)
     return config.cable.ea_N / length
 
 
-def cable_load_mass(config: Config, length_m: float | None = None, *,
-                    include_cable_mass: bool = True) -> float:
+def cable_load_mass(config: Config, length_m: ArrayOrFloat | None = None, *,
+                    include_cable_mass: bool = True) -> ArrayOrFloat:
     """Mass of the cable-load mode M = M_lo + A_lo + M_c(L), (6.3)-(6.4) [kg].
 
     Load mass, hydrodynamic added mass and (unless ``include_cable_mass`` is False, as the
@@ -57,13 +61,13 @@ def cable_load_mass(config: Config, length_m: float | None = None, *,
     include_cable_mass : bool
         Add mu L.
     """
-    length = config.cable.length_m if length_m is None else length_m
+    length = config.cable.length_m if length_m is None else np.asarray(length_m, float)
     cable = config.cable.mass_per_length_kg_m * length if include_cable_mass else 0.0
     return config.load.mass_kg + config.load.added_mass_kg + cable
 
 
-def cable_load_frequency(config: Config, length_m: float | None = None, *,
-                         include_cable_mass: bool = True) -> float:
+def cable_load_frequency(config: Config, length_m: ArrayOrFloat | None = None, *,
+                         include_cable_mass: bool = True) -> ArrayOrFloat:
     """Natural frequency of the load on the cable spring, omega_c = sqrt(K_c / M) [rad/s].
 
     K_c from (6.2) (:func:`cable_stiffness`), M from :func:`cable_load_mass`.
@@ -76,8 +80,9 @@ def cable_load_frequency(config: Config, length_m: float | None = None, *,
     include_cable_mass : bool
         Lump the cable mass mu L with the load (False: the thesis's section 6.8.1 estimate).
     """
-    return math.sqrt(cable_stiffness(config, length_m)
-                     / cable_load_mass(config, length_m, include_cable_mass=include_cable_mass))
+    omega = np.sqrt(cable_stiffness(config, length_m)
+                    / cable_load_mass(config, length_m, include_cable_mass=include_cable_mass))
+    return float(omega) if np.ndim(omega) == 0 else omega
 
 
 @dataclass(frozen=True)
