@@ -32,12 +32,13 @@ from hcctrl.report.progress import Progress
 from hcctrl.runs import VerificationRun, verification_run
 from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
-from sim.plots import save_run_figures
+from sim.plots import plot_heave, save_run_figures
 
 FIGURE_DPI = 110
 ATTENUATION_TOLERANCE = 0.03  # |predicted - measured| that still "agrees" [fraction]
 STROKE_TOLERANCE = 0.15  # relative stroke difference that still "agrees"
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
+EXCERPT_S = 60.0  # length of the heave excerpt shown beside each whole-run plot [s]
 FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
 
 
@@ -170,6 +171,14 @@ class _RunRecord:
     figures: tuple[Figure, ...]
 
 
+def _heave_excerpt(result: Any) -> MplFigure:
+    fig, ax = _new_figure(height=3.6)
+    plot_heave(result, ax=ax)
+    end = float(result.time_s[-1])
+    ax.set_xlim(max(end - EXCERPT_S, 0.0), end)
+    return fig
+
+
 def _run(spec: RunSpec, base: Config, figs: _Figures, with_figures: bool) -> _RunRecord:
     cfg = base.replace(**spec.overrides)
     run = verification_run(cfg)
@@ -180,6 +189,10 @@ def _run(spec: RunSpec, base: Config, figs: _Figures, with_figures: bool) -> _Ru
         for name, path in save_run_figures(run.result, tmp, dpi=FIGURE_DPI).items():
             figures.append(figs.adopt(path, f"{spec.key}_{name}",
                                       f"{spec.title}: {name.replace('_', ' ')}"))
+            if name == "heave":  # a whole run is too dense to read the waves: add the last ones
+                figures.append(figs.save(f"{spec.key}_heave_excerpt",
+                                         lambda: _heave_excerpt(run.result),
+                                         f"{spec.title}: heave, last {EXCERPT_S:g} s"))
         tmp.rmdir()
     return _RunRecord(spec, cfg, run, tuple(figures))
 
