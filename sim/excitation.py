@@ -102,6 +102,24 @@ def harmonic_at(t: float, omega: np.ndarray, amp: np.ndarray,
 
 
 @njit(cache=True)
+def phasor_sum(amp: np.ndarray, aw: np.ndarray, aw2: np.ndarray, cos_phase: np.ndarray,
+               sin_phase: np.ndarray) -> tuple[float, float, float]:
+    """z, z', z'' of the component sum from the components' current cos/sin of phase.
+
+    ``aw`` = a_n w_n and ``aw2`` = a_n w_n^2 are precomputed by the caller (the fixed-step
+    loop advances the phasors by rotation and calls this every step).
+    """
+    z = 0.0
+    v = 0.0
+    a = 0.0
+    for j in range(amp.size):
+        z += amp[j] * cos_phase[j]
+        v -= aw[j] * sin_phase[j]
+        a -= aw2[j] * cos_phase[j]
+    return z, v, a
+
+
+@njit(cache=True)
 def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, float, float]:
     """Unramped z, z', z'' of the cubic spline at ``t`` (held at the end values outside)."""
     n = breaks.size - 1

@@ -22,8 +22,8 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from sim import parameters as P
-from sim.excitation import KIND_HARMONIC, Excitation, apply_ramp, hermite_midpoint, sampled_at, \
-    tip_at
+from sim.excitation import (KIND_HARMONIC, Excitation, apply_ramp, hermite_midpoint,
+                            phasor_sum, sampled_at, tip_at)
 from sim.plant import (A_ALPHA, A_BV_HOLD, A_END_STOP, A_FC, A_GAS_VOLUME, A_LENGTH,
                        A_PAYOUT, A_QRELIEF, A_SPOOL_SAT, A_XD, A_XV, N_AUX, N_STATE, X_BYPASS,
                        X_E0, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_TENSION, X_VLO, X_VP, X_XP,
@@ -221,13 +221,7 @@ def _fixed_loop(x0: np.ndarray, p: np.ndarray, kind: int, omega: np.ndarray, amp
     harmonic = kind == KIND_HARMONIC
 
     if harmonic:
-        z0 = 0.0
-        v0 = 0.0
-        a0 = 0.0
-        for j in range(n_comp):
-            z0 += amp[j] * cr[j]
-            v0 -= aw[j] * ci[j]
-            a0 -= aw2[j] * cr[j]
+        z0, v0, a0 = phasor_sum(amp, aw, aw2, cr, ci)
     else:
         z0, v0, a0 = sampled_at(0.0, breaks, coef)
 
@@ -246,13 +240,7 @@ def _fixed_loop(x0: np.ndarray, p: np.ndarray, kind: int, omega: np.ndarray, amp
                     c = cr[j] * rc[j] - ci[j] * rs[j]
                     ci[j] = ci[j] * rc[j] + cr[j] * rs[j]
                     cr[j] = c
-            z1 = 0.0
-            v1 = 0.0
-            a1 = 0.0
-            for j in range(n_comp):
-                z1 += amp[j] * cr[j]
-                v1 -= aw[j] * ci[j]
-                a1 -= aw2[j] * cr[j]
+            z1, v1, a1 = phasor_sum(amp, aw, aw2, cr, ci)
             zm, vm, am = hermite_midpoint(dt, z0, v0, a0, z1, v1, a1)
         else:
             z1, v1, a1 = sampled_at(t1, breaks, coef)
