@@ -12,7 +12,8 @@ from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import (GAIN_MARGIN_FACTOR, MIN_CABLE_MODE_DAMPING,
                                        MIN_PROPORTIONAL_BENEFIT, TensionSchedule,
-                                       tension_design_at)
+                                       recommended_tension_gains, tension_design_at,
+                                       tension_gain_limits)
 from analysis.transmissibility import predict_irregular_attenuation
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
@@ -176,3 +177,15 @@ def test_design_json_reports_the_recommended_design(setup):
     assert d["tension_proportional_gain_recommended"] >= 0.0
     assert d["predicted_attenuation_irregular_recommended"] > d["predicted_attenuation_irregular"]
     assert d["cable_mode_damping_ratio_recommended"] >= MIN_CABLE_MODE_DAMPING
+
+
+def test_public_limits_and_lookup_agree_with_the_design_point(setup, points):
+    """tension_gain_limits (closed-loop poles) and recommended_tension_gains (any length) give
+    the same numbers as the full design point at that length and K_P."""
+    config, lin, k_p = setup
+    point = points[100.0]
+    lower, upper = tension_gain_limits(config, lin, k_p, length_m=100.0,
+                                       proportional_gain=point.proportional_gain_recommended)
+    assert lower == pytest.approx(point.integral_gain_lower_limit, rel=1e-6)
+    assert upper == pytest.approx(point.integral_gain_upper_limit, rel=1e-6)
+    assert recommended_tension_gains(config, 100.0) == pytest.approx(point.gains, rel=1e-6)
