@@ -1,7 +1,7 @@
 """``hcctrl simulate``: one nonlinear verification run, or the linear <-> nonlinear overlay.
 
-The composition layer: resolves ``controller.kp = "6dB"`` through :mod:`analysis`, runs the
-plant of :mod:`sim`, judges it with :func:`sim.metrics.compute_metrics` and prints a table or
+The composition layer: :func:`hcctrl.runs.verification_run` resolves ``controller.kp = "6dB"``
+through :mod:`analysis`, runs the plant of :mod:`sim` and judges it; this prints a table or
 JSON; ``--out DIR`` writes the time series and the run figures. ``--linearize`` instead
 linearises the plant numerically at static equilibrium and overlays its Bode diagram on the
 (6.33) transfer function (fig. 6.7).
