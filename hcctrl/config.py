@@ -459,7 +459,9 @@ class SimConfig:
 
 @dataclass(frozen=True, kw_only=True)
 class CriteriaConfig:
-    """Operability criteria of ``hcctrl sweep``: a run passes when every one holds."""
+    """How a run is judged (:mod:`sim.judge`): its stability and the operability criteria that
+    ``hcctrl sweep``, ``hcctrl simulate``, ``hcctrl lower`` and the report's verdict apply; a
+    run is operable when every criterion holds."""
 
     min_tension_ratio: float = key("", "no slack: minimum cable force >= this fraction of the "
                                    "static force (0.1 = the DNV-RP-H103 (2011) 3.4.2 slack sling "
@@ -478,6 +480,36 @@ class CriteriaConfig:
     load_heave_limit_m: float = key("m", "residual significant load heave 4 sigma(z_lo - trend) "
                                     "<= this (a project value: the landing or positioning "
                                     "tolerance of the lift)", gt=0.0, le=20.0)
+    growth_limit: float = key("", "unstable when the cable-force oscillation about its set "
+                              "point grows: sigma over the last third of a window above this "
+                              "times sigma over the first third (fig. 6.15, 6.20; loose: the "
+                              "variance of an irregular sea fluctuates between thirds, x1.6 "
+                              "on a stable 500 m run over 120 s)", gt=1.0, le=100.0)
+    mode_growth_limit: float = key("", "the same growth limit while the cable-load mode is "
+                                   "excited (a resonance still building up); at most "
+                                   "growth_limit", gt=1.0, le=100.0)
+    growth_floor_ratio: float = key("", "an oscillation whose sigma over the last third stays "
+                                    "below this share of the static force F_c0 is not judged "
+                                    "for growth (the ratio of two small standard deviations of "
+                                    "an irregular sea is noise)", ge=0.0, lt=1.0)
+    mode_share_limit: float = key("", "the cable-load mode is excited when the band "
+                                  "omega_c/1.15 .. 1.15 omega_c (6.3) carries more than this "
+                                  "share of the load-velocity variance ...", gt=0.0, lt=1.0)
+    mode_velocity_ratio: float = key("", "... and its RMS load velocity exceeds this times the "
+                                     "RMS crane-tip velocity (fig. 6.13, 6.15)", ge=0.0,
+                                     le=10.0)
+    spool_saturation_limit: float = key("", "unstable when the spool is at its limit for more "
+                                        "than this share of a window: the valve no longer "
+                                        "follows the loop (an unstable force loop settles into "
+                                        "such a saturated limit cycle instead of growing)",
+                                        ge=0.0, le=1.0)
+    energy_error_limit: float = key("", "relative closure error of a run's energy audit above "
+                                    "which its results are not trusted (a sound run closes to "
+                                    "1e-6 or better)", gt=0.0, lt=1.0)
+    binding_utilisation: float = key("", "the report lists a limit as binding when it is used "
+                                     "to this share of what it allows: a dimensioning check's "
+                                     "required / available, a criterion's utilisation",
+                                     gt=0.0, le=1.0)
 
 
 SECTIONS: dict[str, type] = {
@@ -830,6 +862,10 @@ def _check_consistency(c: Config) -> None:
         if low > high:
             raise ConfigError("uncertainty." + name % "max", high,
                               f"expected >= uncertainty.{name % 'min'} = {low:g}")
+    if c.criteria.mode_growth_limit > c.criteria.growth_limit:
+        raise ConfigError("criteria.mode_growth_limit", c.criteria.mode_growth_limit,
+                          f"expected <= criteria.growth_limit = {c.criteria.growth_limit:g} (the "
+                          "limit while the cable-load mode is excited is the stricter one)")
     if c.sim.transient_s >= c.sim.duration_s:
         raise ConfigError("sim.transient_s", c.sim.transient_s,
                           f"expected < sim.duration_s = {c.sim.duration_s:g} [s]")

@@ -92,13 +92,15 @@ def welch_spectrum(time_s: np.ndarray, values: np.ndarray, *, channel: str = "",
                     channel=channel)
 
 
-def load_velocity_spectrum(result: SimulationResult, *,
+def load_velocity_spectrum(result: SimulationResult, samples: np.ndarray | None = None, *,
                            segment_s: float = SEGMENT_S) -> Spectrum:
     """Spectrum of the load velocity over the run's analysis window (fig. 6.13 / 6.16).
 
     Parameters
     ----------
     result : SimulationResult
+    samples : ndarray of bool, optional
+        The output samples to take (consecutive); default the analysis window.
     segment_s : float
         Welch segment length [s].
 
@@ -107,7 +109,7 @@ def load_velocity_spectrum(result: SimulationResult, *,
     Spectrum
         Of ``load_velocity_m_s``, density in (m/s)^2 s/rad.
     """
-    window = analysis_window(result)
+    window = analysis_window(result) if samples is None else samples
     return welch_spectrum(result.time_s[window], result.series["load_velocity_m_s"][window],
                           channel="load_velocity_m_s", segment_s=segment_s)
 

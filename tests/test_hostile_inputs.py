@@ -361,7 +361,7 @@ def test_an_earlier_output_of_the_same_command_is_written_again(tmp_path, capsys
 
 @pytest.mark.parametrize("settings, fragment", [
     (["lowering.window_m=1e-6"], "at most 10000 windows"),
-    (["lowering.window_m=0.01", "lowering.end_length_m=100"], "two output samples per window"),
+    (["lowering.window_m=0.01", "lowering.end_length_m=100"], "4 output samples per window"),
 ])
 def test_a_window_count_that_grows_as_one_over_the_width_is_bounded(capsys, settings, fragment):
     argv = ["lower"] + [a for s in settings for a in ("--set", s)]

@@ -21,13 +21,16 @@ from hcctrl.config import MIN_WINDOW_SAMPLES, load_config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
 from sim.events import Event
-from sim.metrics import ENERGY_ERROR_LIMIT, GROWTH_LIMIT, MODE_GROWTH_LIMIT, compute_metrics
+from sim.metrics import compute_metrics
 from sim.output import prepare_output_directory, write_run_outputs, write_timeseries_csv
 from sim.plots import RUN_FIGURES, save_run_figures
 from sim.result import CHANNELS, SimulationResult
 from sim.spectra import load_velocity_spectrum, welch_spectrum
 
 BASE = load_config(None, [])
+GROWTH_LIMIT = BASE.criteria.growth_limit
+MODE_GROWTH_LIMIT = BASE.criteria.mode_growth_limit
+ENERGY_ERROR_LIMIT = BASE.criteria.energy_error_limit
 W_WAVE = 2.0 * math.pi / 6.0  # T = 6 s
 FS = 20.0
 
@@ -294,3 +297,114 @@ def test_a_window_just_long_enough_is_judged():
     start = float(r.time_s[-1]) - (MIN_WINDOW_SAMPLES - 0.5) / FS
     m = compute_metrics(dataclasses.replace(r, analysis_start_s=start))
     assert not m.has_event("analysis_window")
+
+
+# --- the judge (issue 16): one rule set for runs, lowering windows, sweep cells, the report -------
+
+def test_the_growth_floor_spares_a_small_oscillation_and_judges_a_large_one():
+    """The same x2.5 envelope growth (60 -> 300 s, fig. 6.20) is unstable when its last third
+    reaches 2 % of F_c0 and stable when it stays below criteria.growth_floor_ratio = 1 %."""
+    f_c0 = static_cable_force(BASE)
+
+    def grows(peak):  # envelope grows linearly to `peak` x F_c0 at 300 s
+        return compute_metrics(regular(cable_force_N=lambda t: f_c0 * (
+            1.0 + peak * t / 300.0 * np.sin(W_WAVE * t))))
+
+    small, large = grows(0.01), grows(0.04)  # sigma of the last third ~0.6 % and ~2.5 % F_c0
+    assert small.cable_force_growth_ratio == pytest.approx(large.cable_force_growth_ratio)
+    assert small.cable_force_growth_ratio > GROWTH_LIMIT
+    assert small.stable and not large.stable
+
+
+def test_growth_is_judged_about_the_set_point():
+    """A cable force that follows its set point (the static force of the cable paid out, a
+    ramp of +1 % F_c0 per 100 s) with a steady oscillation is not a growing oscillation; the
+    same oscillation growing x2.5 about it is."""
+    f_c0 = static_cable_force(BASE)
+    set_point = dict(cable_force_set_point_N=lambda t: f_c0 * (1.0 + 1e-4 * t))
+    steady = compute_metrics(regular(channels=dict(
+        **set_point, cable_force_N=lambda t: f_c0 * (1.0 + 1e-4 * t + 0.03 * np.sin(W_WAVE * t)))))
+    growing = compute_metrics(regular(channels=dict(
+        **set_point,
+        cable_force_N=lambda t: f_c0 * (1.0 + 1e-4 * t + 0.03 * t / 300 * np.sin(W_WAVE * t)))))
+    assert steady.cable_force_growth_ratio == pytest.approx(1.0, abs=0.02) and steady.stable
+    assert growing.cable_force_growth_ratio > GROWTH_LIMIT and not growing.stable
+
+
+def test_a_spool_at_its_limit_longer_than_the_limit_share_is_unstable():
+    """criteria.spool_saturation_limit (1 %): a spool clipped at x_v,max 0.5 % of the window
+    is a limit hit and fails the spool criterion only; clipped 5 % of it, the loop is open:
+    unstable."""
+    x_max = BASE.valve.spool_max_m
+
+    def clipped(share):  # at the limit for `share` of every 10 s, at half of it otherwise
+        return compute_metrics(regular(spool_position_m=lambda t: x_max * np.where(
+            np.round(t * FS) % (10 * FS) < share * 10 * FS, 1.0, 0.5)))
+
+    brief, long_ = clipped(0.005), clipped(0.05)
+    assert brief.spool_saturation_fraction == pytest.approx(0.005, abs=5e-4)  # 25 of 4801
+    assert brief.stable and not brief.operable and brief.limiting == "spool"
+    assert long_.spool_saturation_fraction == pytest.approx(0.05, abs=5e-4)
+    assert not long_.stable and any("spool" in r for r in long_.instability_reasons)
+
+
+def test_the_thresholds_come_from_the_criteria_section():
+    """A run judged unstable by its growth is stable with a looser criteria.growth_limit, and
+    an operable run fails a tighter criteria.load_heave_limit_m."""
+    f_c0 = static_cable_force(BASE)
+    force = dict(cable_force_N=lambda t: f_c0 + 1e3 * t * np.sin(W_WAVE * t))
+    loose = BASE.replace(**{"criteria.growth_limit": 5.0})
+    assert not compute_metrics(regular(**force)).stable
+    assert compute_metrics(regular(config=loose, **force)).stable
+    m = compute_metrics(regular(attenuation=0.9))  # 4 sigma(z_lo) = 4 x 0.106 = 0.42 m
+    assert m.operable and m.utilisation["load_heave"] == pytest.approx(
+        4 * m.load_heave_std_m / BASE.criteria.load_heave_limit_m)
+    tight = BASE.replace(**{"criteria.load_heave_limit_m": 0.4})
+    strict = compute_metrics(regular(attenuation=0.9, config=tight))
+    assert not strict.operable and strict.limiting == "load_heave"
+
+
+def test_the_load_sinking_as_paid_out_cable_stretches_is_detrended_only_in_a_payout_run():
+    """DESIGN.md: the trend of the load is -payout; in a run whose cable length changes the
+    load also sinks quasi-statically (F_c0 L / EA) and that linear part is not wave motion. In a
+    run at one length the same drift is load motion and counts."""
+    sinking = dict(load_position_m=lambda t: 0.15 * np.sin(W_WAVE * t) - 1e-3 * t)
+    payout = dict(cable_length_m=lambda t: BASE.cable.length_m + 0.5 * t)
+    still = compute_metrics(regular(channels=sinking))
+    paid = compute_metrics(regular(channels={**sinking, **payout}))
+    assert paid.attenuation == pytest.approx(0.9, abs=2e-3)
+    assert still.attenuation < paid.attenuation - 0.01
+
+
+def test_every_event_of_a_lowering_belongs_to_exactly_one_window():
+    """The windows of a lowering share the run's events without gap or overlap: the first
+    takes the ramp-in's, each the ones after its predecessor's last sample (also between two
+    samples), the last those after the run's last sample."""
+    from sim.windows import length_windows
+
+    times = (5.0, 60.0, 100.025, 150.0, 299.99, 300.5)
+    events = tuple(Event(t, "retension", "") for t in times)
+    r = regular(events=events, channels=dict(
+        cable_length_m=lambda t: BASE.cable.length_m + 0.5 * t))
+    windows = length_windows(r, 25.0)
+    assert len(windows) == 5  # 150 m paid out in 300 s; the first 25 m before the transient
+    listed = [e.time_s for w in windows for e in w.events if e.kind == "retension"]
+    assert listed == list(times)
+
+
+def test_a_lowering_window_detects_the_excited_cable_load_mode_at_its_length():
+    """The judge of a window looks for the cable-load mode at omega_c of the window's mean
+    length (6.3): a load velocity dominated by omega_c(L) in the second half of a lowering
+    flags the windows there, not the ones before."""
+    from sim.windows import length_windows
+
+    length = lambda t: 400.0 + 1.0 * t  # noqa: E731
+    omega = lambda t: cable_load_frequency(BASE, 400.0 + 1.0 * t)  # noqa: E731
+    phase = lambda t: np.cumsum(omega(t)) / FS  # noqa: E731
+    r = regular(channels=dict(
+        cable_length_m=length,
+        load_velocity_m_s=lambda t: 0.075 * W_WAVE * np.cos(W_WAVE * t)
+        + np.where(t > 180.0, 0.4 * np.cos(phase(t)), 0.0)), duration_s=300.0)
+    windows = length_windows(r, 60.0)
+    flagged = [w.has_event("cable_load_mode") for w in windows]
+    assert flagged == [False, False, True, True]

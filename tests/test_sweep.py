@@ -13,11 +13,11 @@ import pytest
 from hcctrl.app.cli import main
 from hcctrl.app.sweep import executor
 from hcctrl.app.sweep.cell import METRIC_KEYS
-from hcctrl.app.sweep.criteria import CriteriaInputs, evaluate_criteria
 from hcctrl.app.sweep.grid import SweepGrid, parse_list
 from hcctrl.app.sweep.results import GridPoint, allowable_hs
 from hcctrl.app.sweep.scatter import ScatterTable, operable_share, peak_period
 from hcctrl.errors import ConfigError
+from sim.judge import operability
 
 SHORT = ["--set", "sim.duration_s=12", "--set", "sim.transient_s=6", "--set", "sim.ramp_s=3"]
 GRID = ["--hs", "1,3", "--tp", "6:8:2", "--length", "500", "--gains", "configured", *SHORT]
@@ -74,16 +74,16 @@ def test_a_folder_with_foreign_files_is_never_written_to(tmp_path, capsys):
 # --- criteria on hand-made metric values ------------------------------------------------------
 
 
-def _inputs(**kw) -> CriteriaInputs:
+def _inputs(**kw) -> dict:
     base = dict(cable_force_min_N=0.8e6, cable_force_max_N=1.1e6, cable_force_static_N=1.0e6,
                 stroke_used_fraction=0.45, end_stop_hit=False, spool_max_fraction=0.45,
                 load_heave_std_m=0.05, stable=True)
-    return CriteriaInputs(**{**base, **kw})
+    return {**base, **kw}
 
 
 def test_criteria_utilisations_are_value_over_limit(baseline):
     c = baseline.criteria  # 10 % slack, DAF 1.3 on F_c0, 10 % margins, 0.5 m heave
-    v = evaluate_criteria(_inputs(), c)
+    v = operability(c, **_inputs())
     assert v.utilisation["min_tension"] == pytest.approx(0.2e6 / 0.9e6)  # drop / 0.9 F_c0
     assert v.utilisation["max_tension"] == pytest.approx(1.1 / 1.3)
     assert v.utilisation["stroke"] == pytest.approx(0.5)
@@ -96,30 +96,30 @@ def test_criteria_utilisations_are_value_over_limit(baseline):
 def test_criteria_boundaries_pass_and_beyond_fails(baseline):
     c = baseline.criteria
     # exactly 10 % of static left (DNV-RP-H103 slack sling limit): passes, utilisation 1
-    at = evaluate_criteria(_inputs(cable_force_min_N=0.1e6), c)
+    at = operability(c, **_inputs(cable_force_min_N=0.1e6))
     assert at.operable and at.limiting == "min_tension"
     assert at.limiting_utilisation == pytest.approx(1.0)
-    below = evaluate_criteria(_inputs(cable_force_min_N=0.05e6), c)
+    below = operability(c, **_inputs(cable_force_min_N=0.05e6))
     assert not below.operable and below.limiting == "min_tension"
-    assert not evaluate_criteria(_inputs(cable_force_max_N=1.31e6), c).operable
-    hit = evaluate_criteria(_inputs(end_stop_hit=True), c)  # an end-stop hit uses the stroke
+    assert not operability(c, **_inputs(cable_force_max_N=1.31e6)).operable
+    hit = operability(c, **_inputs(end_stop_hit=True))  # an end-stop hit uses the stroke
     assert not hit.operable and hit.limiting == "stroke"
     assert hit.utilisation["stroke"] == pytest.approx(1 / 0.9)
-    heave = evaluate_criteria(_inputs(load_heave_std_m=0.13), c)  # 4 x 0.13 = 0.52 > 0.5 m
+    heave = operability(c, **_inputs(load_heave_std_m=0.13))  # 4 x 0.13 = 0.52 > 0.5 m
     assert not heave.operable and heave.limiting == "load_heave"
 
 
 def test_a_given_safe_working_load_replaces_the_static_force(baseline):
     c = baseline.replace(**{"criteria.safe_working_load_N": 2.0e6}).criteria
-    v = evaluate_criteria(_inputs(cable_force_max_N=1.5e6), c)
+    v = operability(c, **_inputs(cable_force_max_N=1.5e6))
     assert v.utilisation["max_tension"] == pytest.approx(1.5 / 2.6)
 
 
 def test_an_unstable_run_is_limited_by_stability_and_nan_fails(baseline):
     c = baseline.criteria
-    v = evaluate_criteria(_inputs(stable=False, load_heave_std_m=10.0), c)
+    v = operability(c, **_inputs(stable=False, load_heave_std_m=10.0))
     assert not v.operable and v.limiting == "stable"
-    nan = evaluate_criteria(_inputs(spool_max_fraction=math.nan), c)
+    nan = operability(c, **_inputs(spool_max_fraction=math.nan))
     assert not nan.operable and nan.limiting == "spool"
 
 
@@ -141,8 +141,10 @@ def test_a_sweep_cell_equals_hcctrl_simulate_of_the_same_cell(tmp_path, capsys):
         assert f"sea.seed={cell['seed']}" in cell["set"]
         assert main(["simulate", "--json", *SHORT, *sets]) == 0
         single = json.loads(capsys.readouterr().out)
-        for key in METRIC_KEYS:
-            assert cell[key] == single[key], key  # to the last digit
+        for key in (*METRIC_KEYS, "operable", "limiting", "dynamic_amplification_factor"):
+            assert cell[key] == single[key], key  # to the last digit: the run's own judgement
+        for criterion, u in single["utilisation"].items():
+            assert cell[f"utilisation_{criterion}"] == u
         assert cell["status"] == "ok"
     assert cells[0]["attenuation"] != cells[1]["attenuation"]  # two seeds, two realisations
 
@@ -208,6 +210,31 @@ def test_a_killed_sweep_process_resumes_to_the_same_results(tmp_path):
     assert main([*argv, "--out", str(part)]) == 0
     for name in ("sweep.json", "cells.csv"):
         assert (part / name).read_bytes() == (tmp_path / "whole" / name).read_bytes()
+
+
+def test_a_store_written_before_the_daf_was_kept_is_read_and_resumed(tmp_path, capsys):
+    """A resumed sweep reads the cells.jsonl of an older version (no
+    ``dynamic_amplification_factor``: derived from the forces, in its column) into the same
+    results; a complete line that is no cell record is refused naming the file and line."""
+    assert _sweep(tmp_path / "new", "--workers", "1") == 0
+    store = tmp_path / "new" / "cells.jsonl"
+    lines = [json.loads(line) for line in store.read_text().splitlines()]
+    for rec in lines:
+        del rec["dynamic_amplification_factor"]
+    old = tmp_path / "old"
+    old.mkdir()
+    for name in ("manifest.json", "config.toml"):
+        (old / name).write_bytes((tmp_path / "new" / name).read_bytes())
+    (old / "cells.jsonl").write_text("".join(json.dumps(r) + "\n" for r in lines))
+    assert main(["sweep", "--resume", "--workers", "1", "--out", str(old)]) == 0
+    for name in ("sweep.json", "cells.csv"):
+        assert (old / name).read_bytes() == (tmp_path / "new" / name).read_bytes()
+    with (old / "cells.jsonl").open("a") as fh:
+        fh.write('{"hs_m": 3.0}\n')
+    capsys.readouterr()
+    assert main(["sweep", "--resume", "--workers", "1", "--out", str(old)]) == 2
+    err = capsys.readouterr().err
+    assert "cells.jsonl:5" in err and "cell record" in err and "Traceback" not in err
 
 
 def test_a_cell_that_raises_is_recorded_failed_and_the_sweep_goes_on(tmp_path, monkeypatch):

@@ -38,11 +38,11 @@ from analysis.tension_feedback import (
     TensionSchedule,
     tension_gain_schedule,
 )
-from hcctrl.config import Config, LoweringConfig
+from hcctrl.config import MIN_WINDOW_SAMPLES, Config, LoweringConfig
 from hcctrl.controller import LOWERING_GAIN_MODES as GAIN_MODES
 from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.errors import ConfigError
-from sim.metrics import json_value
+from sim.judge import json_value
 from sim.windows import LengthWindow, length_windows, time_at_length
 
 MAX_WINDOWS = 10_000  # per-window results of one lowering (each is judged on its samples)
@@ -107,6 +107,12 @@ class LoweringRun:
         """Every window judged stable and the run completed."""
         return self.result.completed and all(w.stable for w in self.windows)
 
+    @property
+    def operable(self) -> bool:
+        """Every window passes the operability criteria (``[criteria]``) and the run
+        completed."""
+        return self.result.completed and all(w.operable for w in self.windows)
+
     def payload(self) -> dict[str, Any]:
         """The ``hcctrl lower --json`` dict."""
         r = self.result
@@ -125,6 +131,7 @@ class LoweringRun:
             "duration_s": float(r.time_s[-1]),
             "completed": bool(r.completed),
             "stable": self.stable,
+            "operable": self.operable,
             "windows": [w.to_json_dict() for w in self.windows],
             "band_rad_s": list(self.band_rad_s),
             "resonance_band_m": list(self.resonance_band_m),
@@ -169,7 +176,7 @@ def lowering_config(config: Config) -> Config:
 
 def _check_windows(config: Config) -> None:
     """Refuse a window width that would give more than :data:`MAX_WINDOWS` windows, or windows
-    too short to hold the two output samples a window is judged on."""
+    too short to hold the ``MIN_WINDOW_SAMPLES`` output samples a window is judged on."""
     low = config.lowering
     span = low.end_length_m - low.start_length_m
     if span > 0.0 and span / low.window_m > MAX_WINDOWS:
@@ -177,10 +184,11 @@ def _check_windows(config: Config) -> None:
                           f"expected >= {span / MAX_WINDOWS:g} [m]: at most {MAX_WINDOWS} "
                           f"windows over lowering.start_length_m - end_length_m "
                           f"({low.start_length_m:g}-{low.end_length_m:g} m)")
-    shortest = 2.0 * low.speed_m_s / config.sim.output_rate_hz
+    shortest = MIN_WINDOW_SAMPLES * low.speed_m_s / config.sim.output_rate_hz
     if span > 0.0 and low.window_m < shortest:
         raise ConfigError("lowering.window_m", low.window_m,
-                          f"expected >= {shortest:g} [m]: two output samples per window at "
+                          f"expected >= {shortest:g} [m]: {MIN_WINDOW_SAMPLES} output samples "
+                          "per window at "
                           f"lowering.speed_m_s = {low.speed_m_s:g} m/s and sim.output_rate_hz "
                           f"= {config.sim.output_rate_hz:g} Hz")
 

@@ -29,7 +29,7 @@ CSV_COLUMNS = ("phase", "length_start_m", "length_end_m", "time_start_s", "time_
                "dynamic_amplification_factor", "slack_fraction", "snap_load_max_N",
                "stroke_used_m", "piston_min_m", "piston_max_m", "spool_max_fraction",
                "spool_saturation_fraction", "cable_force_growth_ratio",
-               "cable_load_frequency_rad_s", "stable")
+               "cable_load_frequency_rad_s", "stable", "operable", "limiting")
 TABLE_EVENTS = 20
 
 
@@ -90,10 +90,11 @@ def format_table(low: LoweringRun) -> str:
     length = r.series["cable_length_m"]
     lines = [f"lowering {length[0]:g} -> {length[-1]:g} m, {low.gains_mode} gains, "
              f"{r.time_s[-1]:.0f} s simulated in {r.wall_time_s:.1f} s; "
-             f"{'stable' if low.stable else 'NOT stable'} throughout"
+             f"{'stable' if low.stable else 'NOT stable'} throughout, "
+             f"{'operable' if low.operable else 'NOT operable'} ([criteria])"
              f"{'' if r.completed else ' (the run stopped on a non-finite state)'}",
              f"  {'L [m]':>13}  {'atten.':>7}  {'F_c min-max [kN]':>17}  {'slack':>6}  "
-             f"{'stroke':>6}  {'spool':>5}  stable"]
+             f"{'stroke':>6}  {'spool':>5}  {'operable (limiting)':<19}  stable"]
     for w in low.windows:
         span = (f"{w.length_start_m:6.0f}-{w.length_end_m:<6.0f}" if w.phase == "payout"
                 else f"hold {w.length_end_m:<8.0f}")
@@ -101,6 +102,7 @@ def format_table(low: LoweringRun) -> str:
                      f"{w.cable_force_min_N / 1e3:8.1f}-{w.cable_force_max_N / 1e3:<8.1f}  "
                      f"{100 * w.slack_fraction:5.1f}%  {w.stroke_used_m:5.2f}m  "
                      f"{100 * w.spool_max_fraction:4.0f}%  "
+                     f"{('yes' if w.operable else 'NO') + ' (' + w.limiting + ')':<19}  "
                      + ("yes" if w.stable else "NO: " + "; ".join(w.instability_reasons)))
     lines.append(f"wave band {low.band_rad_s[0]:.3f}-{low.band_rad_s[1]:.3f} rad/s: "
                  f"omega_c(L) inside for L = {low.resonance_band_m[0]:.0f}-"

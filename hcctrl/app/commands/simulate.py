@@ -95,6 +95,9 @@ def format_table(m: Metrics, kp: float) -> str:
         ("energy balance error", f"{m.energy_balance_error:.2e}", ""),
         ("K_p", f"{kp:.4f}", "m/m"),
         ("stable", "yes" if m.stable else "NO: " + "; ".join(m.instability_reasons), ""),
+        ("operable ([criteria])", ("yes" if m.operable else "NO") + f", limiting {m.limiting}"
+         + ("" if m.limiting == "stable" else f" at {100 * m.limiting_utilisation:.0f} % of "
+            "its limit"), ""),
         ("simulated / wall time", f"{m.duration_s:.0f} / {m.wall_time_s:.2f}", "s"),
         ("steps", f"{m.steps}", ""),
     ]

@@ -16,11 +16,7 @@ from hcctrl.app.report.document import (
 from hcctrl.app.report.formatting import dimensioning_quantity, fmt, pct
 from hcctrl.app.report.plan import CONFIGURED_RUNS, RunRecord
 from hcctrl.app.report.results import ReportResults
-from hcctrl.app.report.verdicts import (
-    ATTENUATION_TOLERANCE,
-    BINDING_FRACTION,
-    STROKE_TOLERANCE,
-)
+from hcctrl.app.report.verdicts import ATTENUATION_TOLERANCE, STROKE_TOLERANCE
 from hcctrl.config import Config, schema
 
 SHORT_RUN_NAMES = {"regular": "regular waves", "irregular_p": "irregular, P only",
@@ -85,7 +81,7 @@ def headline_table(r: ReportResults) -> Table:
          f"{reg.cable_force_static_N / 1e3:.0f} kN ({f_max / reg.cable_force_static_N:.2f} × "
          "static at most); " + (f"slack up to {pct(slack, 1)} of the time" if slack > 0
                                 else "never slack")],
-        [f"limits that bind (≥ {100 * BINDING_FRACTION:g} % used)",
+        [f"limits that bind (≥ {100 * r.config.criteria.binding_utilisation:g} % used)",
          "; ".join(binding) if binding else "none"],
     ], "Headline numbers (the three runs of the intact system)")
 

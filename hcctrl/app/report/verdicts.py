@@ -4,8 +4,12 @@ verdict that heads the report.
 The verdict passes when every check passes: each static dimensioning check (6.17-6.24), the
 P loop stable with at least :data:`GAIN_MARGIN_REQUIRED_DB` of gain margin (6.37), and each run
 with the configured controller (:func:`~hcctrl.app.report.plan.judged_runs`: regular waves and
-the irregular sea) stable, without end-stop hits or slack cable. Limits used to
-:data:`BINDING_FRACTION` or more in those runs bind. Disagreements between the linear
+the irregular sea) operable: stable and within every ``[criteria]`` limit (slack, maximum
+tension, stroke and end stops, spool, residual load heave). That is the run's own judgement
+(:func:`sim.judge.judge_window` through its metrics), the one ``hcctrl sweep`` applies to its
+cells, so a cell the sweep calls operable passes here. Dimensioning checks used to
+``criteria.binding_utilisation`` of what is available, criteria used to that share of their
+limits and the plant's limit events in those runs bind. Disagreements between the linear
 prediction and the nonlinear runs, the comparison run with the other controller, the fault
 runs and a linearly unstable cable-load mode are findings, not failed checks: they say where
 the linear model ends, what another controller or a fault does, not whether the configured
@@ -30,14 +34,22 @@ from hcctrl.app.report.plan import (
 )
 from hcctrl.sea_report import SeaReport
 from sim.events import CABLE_LOAD_MODE
+from sim.judge import CRITERIA
 from sim.metrics import Metrics
 
 ATTENUATION_TOLERANCE = 0.03  # |predicted - measured| that still "agrees" [fraction]
 STROKE_TOLERANCE = 0.15  # relative stroke difference that still "agrees"
 GAIN_MARGIN_REQUIRED_DB = 6.0  # the thesis's design margin (6.37) [dB]
-BINDING_FRACTION = 0.9  # a limit used this much (required / available) binds
-SPOOL_SATURATED = 0.99  # spool opening counted as saturated [fraction of x_v,max]
-LIMIT_EVENTS = {  # event kind (sim.events) -> the limit it shows binding
+CRITERION_LABELS = {  # sim.judge.CRITERIA but "stable" -> what the criterion limits
+    "min_tension": "cable tension: the dynamic force drop",
+    "max_tension": "cable tension: the largest force",
+    "stroke": "stroke",
+    "spool": "valve opening",
+    "load_heave": "residual load heave",
+}
+LIMIT_EVENTS = {  # sim.judge.LIMIT_EVENTS (plant events) -> the limit it shows binding
+    "slack": "cable tension: the cable goes slack",
+    "end_stop": "stroke: the piston hits an end stop",
     "spool_saturation": "valve opening: the spool saturates",
     "cavitation": "chamber pressure: cavitation",
     "relief_valve": "supply pressure: the relief valve opens",
@@ -262,39 +274,37 @@ class DesignVerdict:
                 "binding_limits": list(self.binding_limits), "findings": list(self.findings)}
 
 
-def _run_check(r: RunRecord) -> Check:
+def run_check(r: RunRecord) -> Check:
+    """The check of one run: it passes when the run is operable (its metrics' judgement against
+    ``[criteria]``, the one ``hcctrl sweep`` gives a cell); the detail names what failed."""
     m = r.run.metrics
-    problems = list(m.instability_reasons) if not m.stable else []
-    if m.end_stop_hit:
-        problems.append("the piston hits an end stop")
-    if m.slack_fraction > 0 and m.stable:
-        problems.append(f"the cable is slack {pct(m.slack_fraction, 1)} of the window")
+    problems = list(m.instability_reasons)
+    problems += [f"{CRITERION_LABELS[name]} at {pct(u, 0)} of its limit ({name})"
+                 for name, u in m.utilisation.items() if name != "stable" and not u <= 1.0]
     detail = (f"attenuation {pct(m.attenuation)} (std form), stroke {pct(m.stroke_used_fraction, 0)}"
-              f" used, spool {pct(m.spool_max_fraction, 0)}")
+              f" used, spool {pct(m.spool_max_fraction, 0)}; limiting {m.limiting}")
     if problems:
         detail += "; " + "; ".join(problems)
-    return Check(f"nonlinear run: {r.spec.title}", detail, not problems)
+    return Check(f"nonlinear run: {r.spec.title}", detail, m.operable)
 
 
 def _binding(design: DesignReport, records: Mapping[str, RunRecord]) -> tuple[str, ...]:
-    """Dimensioning checks and limits of the judged runs used to :data:`BINDING_FRACTION`."""
+    """Dimensioning checks, criteria of the judged runs used to ``criteria.binding_utilisation``
+    and the limit events of those runs."""
+    binding = design.config.criteria.binding_utilisation
     out = []
     for c in design.checks:
         use = c.required / c.available if c.available > 0 else math.inf
-        if use >= BINDING_FRACTION:
+        if use >= binding:
             q = dimensioning_quantity(c.name)
             out.append(f"{q.label}: {pct(use, 0)} of {q.value(c.available)} needed")
     for key in judged_runs(design.config):
         r = records[key]
         m, title = r.run.metrics, r.spec.title
-        if m.end_stop_hit or m.stroke_used_fraction >= BINDING_FRACTION:
-            out.append(f"stroke: {pct(m.stroke_used_fraction, 0)} used"
-                       + (", end stop hit" if m.end_stop_hit else "") + f" ({title})")
-        if m.spool_max_fraction >= SPOOL_SATURATED and not m.has_event("spool_saturation"):
-            out.append(f"{LIMIT_EVENTS['spool_saturation']} ({title})")
-        if m.slack_fraction > 0:
-            out.append(f"cable tension: slack {pct(m.slack_fraction, 1)} of the time ({title})")
-        out += [f"{text} ({title})" for kind, text in LIMIT_EVENTS.items() if m.has_event(kind)]
+        out += [f"{CRITERION_LABELS[name]}: {pct(m.utilisation[name], 0)} of its limit "
+                f"({name}, {title})" for name in CRITERIA
+                if name != "stable" and m.utilisation[name] >= binding]
+        out += [f"{LIMIT_EVENTS[kind]} ({title})" for kind in m.limits_hit]
     return tuple(out)
 
 
@@ -315,7 +325,7 @@ def _fault_finding(records: Mapping[str, RunRecord]) -> str | None:
 
 def design_verdict(design: DesignReport, records: Mapping[str, RunRecord],
                    compared: list[Comparison], thesis: list[ThesisCheck] | None,
-                   lowering_stable: Mapping[str, bool] | None = None) -> DesignVerdict:
+                   lowering_operable: Mapping[str, bool] | None = None) -> DesignVerdict:
     """Judge the configured design (module docstring) and collect the findings.
 
     Parameters
@@ -328,8 +338,9 @@ def design_verdict(design: DesignReport, records: Mapping[str, RunRecord],
         Prediction vs verification.
     thesis : list of ThesisCheck, optional
         The thesis statements (baseline only).
-    lowering_stable : mapping, optional
-        Tension-gains mode of each lowering run (``"scheduled"``, ``"fixed"``) -> stable.
+    lowering_operable : mapping, optional
+        Tension-gains mode of each lowering run (``"scheduled"``, ``"fixed"``) -> every
+        window operable.
     """
     checks = []
     for c in design.checks:
@@ -344,7 +355,7 @@ def design_verdict(design: DesignReport, records: Mapping[str, RunRecord],
         f"{lp.phase_margin_deg:.1f}°", bool(lp.stable) and
         lp.gain_margin_dB >= GAIN_MARGIN_REQUIRED_DB - 1e-9))
     judged = judged_runs(design.config)
-    checks += [_run_check(records[k]) for k in judged]
+    checks += [run_check(records[k]) for k in judged]
 
     findings = []
     zeta = damping_ratio(design.cable_mode_pole)
@@ -371,11 +382,12 @@ def design_verdict(design: DesignReport, records: Mapping[str, RunRecord],
     fault = _fault_finding(records)
     if fault:
         findings.append(fault)
-    if lowering_stable:
+    if lowering_operable:
         low = design.config.lowering
         findings.append(f"Lowering {low.start_length_m:g} → {low.end_length_m:g} m: "
-                        + ", ".join(f"{'stable' if ok else 'unstable'} with {mode} tension gains"
-                                    for mode, ok in lowering_stable.items()) + ".")
+                        + ", ".join(f"{'every window' if ok else 'windows not'} operable with "
+                                    f"{mode} tension gains"
+                                    for mode, ok in lowering_operable.items()) + ".")
     if thesis is not None:
         agree = sum(t.verdict == "agrees" for t in thesis)
         findings.append(f"Thesis statements: {agree} of {len(thesis)} reproduced.")

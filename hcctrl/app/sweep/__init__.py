@@ -1,8 +1,8 @@
 """``hcctrl sweep``'s engine: a grid of nonlinear runs judged by operability criteria.
 
-:mod:`~hcctrl.app.sweep.grid` (cells and their config), :mod:`~hcctrl.app.sweep.criteria`
-(judging one run), :mod:`~hcctrl.app.sweep.controller` (``--gains``),
-:mod:`~hcctrl.app.sweep.cell` (one cell's run), :mod:`~.executor` (serial, local processes,
+:mod:`~hcctrl.app.sweep.grid` (cells and their config), :mod:`~hcctrl.app.sweep.controller`
+(``--gains``), :mod:`~hcctrl.app.sweep.cell` (one cell's run, judged by
+:func:`sim.judge.judge_window`, the judge of every run), :mod:`~.executor` (serial, local processes,
 Dask), :mod:`~.store` (the folder, resumable), :mod:`~.results` (grid points, allowable H_s),
 :mod:`~.limits` (the limiting H_s), :mod:`~.scatter` (share of time operable), :mod:`~.plots`
 (the map). This module ties
@@ -18,7 +18,7 @@ import json
 from dataclasses import dataclass
 from typing import Any
 
-from hcctrl.app.sweep.cell import TIMING_KEYS
+from hcctrl.app.sweep.cell import CellRecord
 from hcctrl.app.sweep.executor import run_dask, run_local, run_serial
 from hcctrl.app.sweep.grid import Cell, SweepGrid
 from hcctrl.app.sweep.limits import OperationLimit, operation_limit
@@ -26,7 +26,6 @@ from hcctrl.app.sweep.progress import SweepProgress
 from hcctrl.app.sweep.results import GridPoint, allowable_hs, grid_points
 from hcctrl.app.sweep.scatter import ScatterTable, operable_share, read_scatter
 from hcctrl.app.sweep.store import SweepStore, ordered
-from hcctrl.dynamic_amplification import dynamic_amplification_factor
 
 
 def execute(store: SweepStore, cells: list[Cell], *, workers: int = 1,
@@ -45,10 +44,10 @@ def execute(store: SweepStore, cells: list[Cell], *, workers: int = 1,
     progress : SweepProgress, optional
     """
     with store.appender() as out:
-        def on_result(record: dict[str, Any]) -> None:
+        def on_result(record: CellRecord) -> None:
             out.append(record)
             if progress is not None:
-                progress.update(record["status"] != "ok")
+                progress.update(not record.ok)
 
         if scheduler is not None:
             run_dask(store.config, store.grid, cells, on_result, scheduler)
@@ -65,8 +64,8 @@ class SweepResult:
     Attributes
     ----------
     grid : SweepGrid
-    cells : list of dict
-        One record per finished cell and seed, in grid order, without the timing keys.
+    cells : list of CellRecord
+        One record per finished cell and seed, in grid order.
     points : list of GridPoint
     allowable : dict
         Allowable H_s per length, one value per grid T_p (:func:`allowable_hs`).
@@ -79,7 +78,7 @@ class SweepResult:
     """
 
     grid: SweepGrid
-    cells: list[dict[str, Any]]
+    cells: list[CellRecord]
     points: list[GridPoint]
     allowable: dict[float, list[float | None]]
     limits: OperationLimit
@@ -89,7 +88,7 @@ class SweepResult:
     @property
     def failed(self) -> int:
         """Cells whose run failed."""
-        return sum(c["status"] != "ok" for c in self.cells)
+        return sum(not c.ok for c in self.cells)
 
     def to_json_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -98,7 +97,7 @@ class SweepResult:
             "tension_gains": [g.to_json_dict() for g in self.grid.tension_gains],
             "cells_total": len(self.grid.cells()), "cells_finished": len(self.cells),
             "cells_failed": self.failed,
-            "cells": self.cells,
+            "cells": [c.to_json_dict(timing=False) for c in self.cells],
             "points": [p.to_json_dict() for p in self.points],
             "allowable_hs": [{"length_m": L, "tp_s": list(self.grid.tp_s), "hs_m": hs}
                              for L, hs in self.allowable.items()],
@@ -113,8 +112,7 @@ class SweepResult:
 
 def summarize(store: SweepStore, scatter: ScatterTable | None = None) -> SweepResult:
     """The results of the finished cells in the store."""
-    records = [_with_daf({k: v for k, v in r.items() if k not in TIMING_KEYS})
-               for r in ordered(store.grid, store.records())]
+    records = ordered(store.grid, store.records())
     points = grid_points(store.grid, records)
     allowable = allowable_hs(store.grid, points)
     share = (operable_share(store.config, store.grid, scatter, allowable)
@@ -122,20 +120,6 @@ def summarize(store: SweepStore, scatter: ScatterTable | None = None) -> SweepRe
     return SweepResult(grid=store.grid, cells=records, points=points, allowable=allowable,
                        limits=operation_limit(store.grid, points, store.config.lowering),
                        operability=share, scatter=scatter.path if scatter is not None else None)
-
-
-def _with_daf(record: dict[str, Any]) -> dict[str, Any]:
-    """A cell record with its DAF (derived for records stored before the DAF was)."""
-    if "dynamic_amplification_factor" in record:
-        return record
-    daf = dynamic_amplification_factor(record["cable_force_max_N"],
-                                       record["cable_force_static_N"])
-    out = {}
-    for key, value in record.items():  # keep the column order of newer records
-        if key == "attenuation":
-            out["dynamic_amplification_factor"] = daf
-        out[key] = value
-    return out
 
 
 def load_sweep(folder: str) -> SweepResult:
@@ -157,11 +141,12 @@ def cells_csv(result: SweepResult) -> str:
     """``cells.csv``: one row per cell and seed, the record's keys as columns."""
     if not result.cells:
         return ""
+    rows = [c.to_json_dict(timing=False) for c in result.cells]
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=list(result.cells[0]), lineterminator="\n")
+    writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
     writer.writeheader()
-    for rec in result.cells:
-        writer.writerow({**rec, "set": " ".join(rec["set"])})
+    for row in rows:
+        writer.writerow({**row, "set": " ".join(row["set"])})
     return buf.getvalue()
 
 

@@ -14,14 +14,14 @@ import sys
 import threading
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, as_completed, wait
 from contextlib import contextmanager
-from typing import Any, Callable, Iterator, Sequence
+from typing import Callable, Iterator, Sequence
 
-from hcctrl.app.sweep.cell import run_cell, warm_up
+from hcctrl.app.sweep.cell import CellRecord, run_cell, warm_up
 from hcctrl.app.sweep.grid import Cell, SweepGrid
 from hcctrl.config import Config
 from hcctrl.errors import ConfigError
 
-OnResult = Callable[[dict[str, Any]], None]
+OnResult = Callable[[CellRecord], None]
 DISTRIBUTED_HINT = 'the Dask extra is not installed: python -m pip install -e ".[distributed]"'
 
 

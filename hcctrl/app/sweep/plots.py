@@ -22,11 +22,11 @@ from matplotlib.colors import ListedColormap, Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch, Rectangle
 
-from hcctrl.app.sweep.criteria import CRITERIA
 from hcctrl.app.sweep.grid import SweepGrid
 from hcctrl.app.sweep.limits import GRID_TOP, MISSING, OperationLimit
 from hcctrl.app.sweep.results import GridPoint
 from hcctrl.weather_window import LimitCurve
+from sim.judge import CRITERIA
 
 FAILED_COLOURS = dict(zip((*CRITERIA, "failed"), ("tab:blue", "tab:orange", "tab:green",
                                                   "tab:purple", "tab:olive", "tab:red",

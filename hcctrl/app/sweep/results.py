@@ -13,8 +13,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
-from hcctrl.app.sweep.criteria import CRITERIA
+from hcctrl.app.sweep.cell import CellRecord
 from hcctrl.app.sweep.grid import SweepGrid
+from sim.judge import CRITERIA
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,7 @@ class GridPoint:
     seeds_failed : int
         Seeds whose run failed.
     utilisations : dict
-        Per criterion (:data:`~hcctrl.app.sweep.criteria.CRITERIA`), the largest utilisation
+        Per criterion (:data:`sim.judge.CRITERIA`), the largest utilisation
         over the seeds (None: unbounded, or a run failed).
     dynamic_amplification_factor : float or None
         Largest F_max / F_static over the seeds (None when a run failed).
@@ -61,26 +62,26 @@ def _largest(values: Sequence[float | None]) -> float | None:
     return None if any(v is None for v in values) else max(values)
 
 
-def _worst(records: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    failed = [r for r in records if r["status"] != "ok"]
+def _worst(records: Sequence[CellRecord]) -> CellRecord:
+    failed = [r for r in records if not r.ok]
     if failed:
         return failed[0]
-    return max(records, key=lambda r: math.inf if r["limiting_utilisation"] is None
-               else r["limiting_utilisation"])
+    return max(records, key=lambda r: math.inf if r.limiting_utilisation is None
+               else r.limiting_utilisation)
 
 
-def grid_points(grid: SweepGrid, records: Sequence[dict[str, Any]]) -> list[GridPoint]:
+def grid_points(grid: SweepGrid, records: Sequence[CellRecord]) -> list[GridPoint]:
     """The verdict of every grid point whose seeds have all finished, in grid order.
 
     Parameters
     ----------
     grid : SweepGrid
-    records : sequence of dict
+    records : sequence of CellRecord
         Cell records (:func:`hcctrl.app.sweep.cell.run_cell`).
     """
-    by_point: dict[tuple, list[dict[str, Any]]] = {}
+    by_point: dict[tuple, list[CellRecord]] = {}
     for r in records:
-        by_point.setdefault((r["hs_m"], r["tp_s"], r["length_m"]), []).append(r)
+        by_point.setdefault((r.hs_m, r.tp_s, r.length_m), []).append(r)
     out = []
     for length in grid.length_m:
         for tp in grid.tp_s:
@@ -91,13 +92,13 @@ def grid_points(grid: SweepGrid, records: Sequence[dict[str, Any]]) -> list[Grid
                 worst = _worst(recs)
                 out.append(GridPoint(
                     hs_m=hs, tp_s=tp, length_m=length,
-                    operable=all(r["status"] == "ok" and r["operable"] for r in recs),
-                    limiting=worst["limiting"], utilisation=worst["limiting_utilisation"],
-                    seeds_failed=sum(r["status"] != "ok" for r in recs),
-                    utilisations={c: _largest([r[f"utilisation_{c}"] for r in recs])
+                    operable=all(r.ok and r.operable for r in recs),
+                    limiting=worst.limiting, utilisation=worst.limiting_utilisation,
+                    seeds_failed=sum(not r.ok for r in recs),
+                    utilisations={c: _largest([r.utilisation[c] for r in recs])
                                   for c in CRITERIA},
                     dynamic_amplification_factor=_largest(
-                        [r["dynamic_amplification_factor"] for r in recs])))
+                        [r.dynamic_amplification_factor for r in recs])))
     return out
 
 

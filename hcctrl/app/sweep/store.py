@@ -16,6 +16,7 @@ from typing import Any
 import tomli_w
 
 from hcctrl.app.output_file import check_output_folder
+from hcctrl.app.sweep.cell import CellRecord
 from hcctrl.app.sweep.controller import TensionGains
 from hcctrl.app.sweep.grid import Cell, SweepGrid, with_designed_gains
 from hcctrl.config import Config, load_config
@@ -147,18 +148,32 @@ class SweepStore:
         stored = json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
         return cls(folder, _grid(stored), load_config(folder / CONFIG))
 
-    def records(self) -> dict[tuple, dict[str, Any]]:
-        """The finished cells by :attr:`Cell.key` (a line cut short by a crash is dropped)."""
-        out: dict[tuple, dict[str, Any]] = {}
+    def records(self) -> dict[tuple, CellRecord]:
+        """The finished cells by :attr:`Cell.key`, parsed once from the store (a line cut
+        short by a crash is dropped; records of older versions are read too).
+
+        Raises
+        ------
+        ConfigError
+            A complete line of the store is not a cell record.
+        """
+        out: dict[tuple, CellRecord] = {}
         path = self.folder / STORE
         if not path.is_file():
             return out
-        for line in path.read_text(encoding="utf-8").splitlines():
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             try:
-                rec = json.loads(line)
+                stored = json.loads(line)
             except json.JSONDecodeError:
                 continue
-            out[Cell(rec["hs_m"], rec["tp_s"], rec["length_m"], rec["seed"]).key] = rec
+            try:
+                rec = CellRecord.from_json_dict(stored)
+            except (KeyError, TypeError) as exc:
+                raise ConfigError(f"{path}:{number}", line[:60] + ("..." if len(line) > 60
+                                                                   else ""),
+                                  f"expected a cell record of hcctrl sweep (no {exc}); "
+                                  "remove the line to run the cell again") from None
+            out[Cell(rec.hs_m, rec.tp_s, rec.length_m, rec.seed).key] = rec
         return out
 
     def pending(self) -> list[Cell]:
@@ -193,8 +208,8 @@ class _Appender:
         self._fh = self.path.open("a", encoding="utf-8")
         return self
 
-    def append(self, record: dict[str, Any]) -> None:
-        self._fh.write(json.dumps(record, allow_nan=False) + "\n")
+    def append(self, record: CellRecord) -> None:
+        self._fh.write(json.dumps(record.to_json_dict(), allow_nan=False) + "\n")
         self._fh.flush()
         os.fsync(self._fh.fileno())
 
@@ -211,7 +226,7 @@ def _write_atomic(path: Path, content: str | bytes) -> None:
     os.replace(tmp, path)
 
 
-def ordered(grid: SweepGrid, records: dict[tuple, dict[str, Any]]) -> list[dict[str, Any]]:
+def ordered(grid: SweepGrid, records: dict[tuple, CellRecord]) -> list[CellRecord]:
     """The stored records of ``grid``'s cells in grid order (cells not finished are left out)."""
     return [records[c.key] for c in grid.cells() if c.key in records]
 
