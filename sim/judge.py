@@ -317,32 +317,35 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
     cfg = result.config
     criteria = cfg.criteria
     s = result.series
-    t = result.time_s[samples]
+    n = int(np.count_nonzero(samples))
+    w = _as_slice(samples, n)
+    t = result.time_s[w]
     length = s["cable_length_m"]
-    z_tip = s["tip_heave_m"][samples]
-    z_lo = s["load_position_m"][samples] + s["winch_payout_m"][samples]  # trend: -payout
+    z_tip = s["tip_heave_m"][w]
+    z_lo = s["load_position_m"][w] + s["winch_payout_m"][w]  # the trend of the load: -payout
     if z_lo.size > 1 and np.ptp(length) > 0.0:  # the run pays out: the cable stretches
         z_lo = detrend(z_lo, type="linear")
-    f_c = s["cable_force_N"][samples]
-    oscillation = f_c - s["cable_force_set_point_N"][samples]
-    x_p = s["piston_position_m"][samples]
-    spool = np.abs(s["spool_position_m"][samples]) / cfg.valve.spool_max_m
-    supply = s["supply_pressure_Pa"][samples]
+    f_c = s["cable_force_N"][w]
+    oscillation = f_c - s["cable_force_set_point_N"][w]
+    x_p = s["piston_position_m"][w]
+    spool = np.abs(s["spool_position_m"][w]) / cfg.valve.spool_max_m
+    supply = s["supply_pressure_Pa"][w]
 
-    mean_length = float(np.mean(length[samples])) if t.size else cfg.cable.length_m
+    mean_length = float(np.mean(length[w])) if t.size else cfg.cable.length_m
     f_static = float(static_cable_force(cfg, mean_length))
     omega_c = float(cable_load_frequency(cfg, mean_length))
     tip_std, load_std = _std(z_tip), _std(z_lo)
     tip_ptp = _ptp(z_tip)
-    share, velocity_ratio, peak = _cable_load_mode(result, samples, omega_c)
+    share, velocity_ratio, peak = _cable_load_mode(result, w, n, omega_c)
     growth = growth_ratio(oscillation)
     slack = float(np.mean(f_c <= 0.0)) if f_c.size else math.nan
     stroke = _ptp(x_p)
     daf = dynamic_amplification_factor(_max(f_c), f_static)
 
-    in_window = (result.time_s > events_after_s) & (result.time_s <= events_until_s)
-    snap = snap_load_peak(result.time_s[in_window], s["cable_force_N"][in_window],
-                          2.0 * math.pi / omega_c)
+    # the window's share of the run: (events_after_s, events_until_s]; time_s is increasing
+    own = slice(int(np.searchsorted(result.time_s, events_after_s, side="right")),
+                int(np.searchsorted(result.time_s, events_until_s, side="right")))
+    snap = snap_load_peak(result.time_s[own], s["cable_force_N"][own], 2.0 * math.pi / omega_c)
     run_events = tuple(e for e in result.events if events_after_s < e.time_s <= events_until_s)
     kinds = {e.kind for e in run_events}
     t_end = float(t[-1]) if t.size else float(result.time_s[-1])
@@ -355,7 +358,6 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
                else "a non-finite state")
         at = stops[0].time_s if stops else float(result.time_s[-1])
         reasons.append(f"the run stopped early at t = {at:g} s ({why})")
-    n = int(np.count_nonzero(samples))
     if n < MIN_WINDOW_SAMPLES:
         start = float(t[0]) if t.size else result.analysis_start_s
         reasons.append(f"the window from t = {start:g} s holds {n} output samples (at least "
@@ -422,7 +424,7 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
         end_stop_hit=end_stop,
         spool_max_fraction=spool_max,
         spool_saturation_fraction=saturated,
-        piston_speed_max_m_s=_max(np.abs(s["piston_velocity_m_s"][samples])),
+        piston_speed_max_m_s=_max(np.abs(s["piston_velocity_m_s"][w])),
         supply_pressure_min_bar=_min(supply) / PA_PER_BAR,
         supply_pressure_max_bar=_max(supply) / PA_PER_BAR,
         cable_load_frequency_rad_s=omega_c,
@@ -440,11 +442,19 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
     )
 
 
-def _cable_load_mode(result: SimulationResult, samples: np.ndarray,
+def _as_slice(samples: np.ndarray, n: int) -> slice | np.ndarray:
+    """The samples as a slice when they are consecutive (a view: no copies per channel)."""
+    index = np.flatnonzero(samples)
+    if n and index[-1] - index[0] + 1 == n:
+        return slice(int(index[0]), int(index[-1]) + 1)
+    return samples
+
+
+def _cable_load_mode(result: SimulationResult, samples: slice | np.ndarray, n: int,
                      omega_c: float) -> tuple[float, float, float]:
     """(share of load-velocity variance in the cable-load band, band RMS / tip RMS velocity,
     spectral peak frequency); NaN when the window is too short for a spectrum."""
-    if np.count_nonzero(samples) < MIN_WINDOW_SAMPLES:
+    if n < MIN_WINDOW_SAMPLES:
         return math.nan, math.nan, math.nan
     spectrum = load_velocity_spectrum(result, samples)
     total = spectrum.variance

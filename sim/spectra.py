@@ -92,14 +92,15 @@ def welch_spectrum(time_s: np.ndarray, values: np.ndarray, *, channel: str = "",
                     channel=channel)
 
 
-def load_velocity_spectrum(result: SimulationResult, samples: np.ndarray | None = None, *,
+def load_velocity_spectrum(result: SimulationResult,
+                           samples: np.ndarray | slice | None = None, *,
                            segment_s: float = SEGMENT_S) -> Spectrum:
     """Spectrum of the load velocity over the run's analysis window (fig. 6.13 / 6.16).
 
     Parameters
     ----------
     result : SimulationResult
-    samples : ndarray of bool, optional
+    samples : ndarray of bool or slice, optional
         The output samples to take (consecutive); default the analysis window.
     segment_s : float
         Welch segment length [s].

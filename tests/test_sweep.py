@@ -392,6 +392,31 @@ def test_a_sweep_from_before_gains_resumes_as_configured(tmp_path):
     assert json.loads((tmp_path / "sweep.json").read_text())["gains"] == "configured"
 
 
+def test_a_sweep_from_before_a_config_key_existed_resumes_with_the_same_command(tmp_path,
+                                                                               monkeypatch):
+    """A sweep written before issue 16's [criteria] keys: its manifest and config.toml lack
+    them; the same command reopens it (the keys at their defaults) and runs nothing."""
+    import tomllib
+
+    import tomli_w
+
+    argv = ["sweep", "--hs", "1", "--tp", "6", "--gains", "configured", *SHORT, "--workers", "1",
+            "--out", str(tmp_path)]
+    assert main(argv) == 0
+    new_keys = ("growth_limit", "mode_growth_limit", "growth_floor_ratio", "mode_share_limit",
+                "mode_velocity_ratio", "spool_saturation_limit", "energy_error_limit",
+                "binding_utilisation")
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    config = tomllib.loads((tmp_path / "config.toml").read_text())
+    for table in (manifest["config"]["criteria"], config["criteria"]):
+        for key in new_keys:
+            del table[key]
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    (tmp_path / "config.toml").write_text(tomli_w.dumps(config))
+    monkeypatch.setattr(executor, "run_cell", lambda *a: pytest.fail("a finished cell ran"))
+    assert main(argv) == 0
+
+
 def _point(hs, tp, operable, limiting="stroke", **u):
     utilisations = {c: 0.0 for c in ("min_tension", "max_tension", "stroke", "spool",
                                      "load_heave", "stable")}

@@ -281,8 +281,10 @@ def run_check(r: RunRecord) -> Check:
     problems = list(m.instability_reasons)
     problems += [f"{CRITERION_LABELS[name]} at {pct(u, 0)} of its limit ({name})"
                  for name, u in m.utilisation.items() if name != "stable" and not u <= 1.0]
+    limiting = (m.limiting if m.limiting == "stable"
+                else f"{m.limiting} at {pct(m.limiting_utilisation, 0)} of its limit")
     detail = (f"attenuation {pct(m.attenuation)} (std form), stroke {pct(m.stroke_used_fraction, 0)}"
-              f" used, spool {pct(m.spool_max_fraction, 0)}; limiting {m.limiting}")
+              f" used, spool {pct(m.spool_max_fraction, 0)}; limiting criterion {limiting}")
     if problems:
         detail += "; " + "; ".join(problems)
     return Check(f"nonlinear run: {r.spec.title}", detail, m.operable)

@@ -105,6 +105,8 @@ class SweepStore:
         folder = Path(folder)
         if cls._check_folder(folder):
             stored = json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
+            # its config as this version reads it: keys added since at their defaults
+            stored["config"] = _plain(load_config(folder / CONFIG).to_dict())
             if _identity(stored) != _identity(_manifest(grid, config)):
                 raise ConfigError("--out", str(folder),
                                   "holds a sweep of another grid, --gains or config; run the "
