@@ -488,10 +488,11 @@ class CriteriaConfig:
     mode_growth_limit: float = key("", "the same growth limit while the cable-load mode is "
                                    "excited (a resonance still building up); at most "
                                    "growth_limit", gt=1.0, le=100.0)
-    growth_floor_ratio: float = key("", "an oscillation whose sigma over the last third stays "
-                                    "below this share of the static force F_c0 is not judged "
-                                    "for growth (the ratio of two small standard deviations of "
-                                    "an irregular sea is noise)", ge=0.0, lt=1.0)
+    growth_floor_ratio: float = key("", "without an excited cable-load mode, an oscillation "
+                                    "whose sigma over the last third stays below this share of "
+                                    "the static force F_c0 is not judged for growth (the ratio "
+                                    "of two small standard deviations of an irregular sea is "
+                                    "noise)", ge=0.0, lt=1.0)
     mode_share_limit: float = key("", "the cable-load mode is excited when the band "
                                   "omega_c/1.15 .. 1.15 omega_c (6.3) carries more than this "
                                   "share of the load-velocity variance ...", gt=0.0, lt=1.0)

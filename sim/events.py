@@ -2,7 +2,7 @@
 
 Adding an event kind is a change here (the kind, its code and its description) plus the line
 of :mod:`sim.integrate` (plant events), :mod:`sim.run` (the run ends early) or
-:mod:`sim.metrics` (judged after the run) that detects it. The plant's codes are plain
+:mod:`sim.judge` (judged after the run) that detects it. The plant's codes are plain
 module-level integers so that the numba-compiled loop reads them as constants.
 """
 
@@ -53,7 +53,7 @@ PLANT_EVENT_KINDS: tuple[str, ...] = tuple(_PLANT_DESCRIPTIONS)
 CABLE_MIN_LENGTH = "cable_min_length"  # hauled in to the shortest cable allowed
 RUN_EVENT_KINDS: tuple[str, ...] = (CABLE_MIN_LENGTH,)
 
-# Events judged from the time series after the run (sim.metrics).
+# Events judged from the time series after the run (sim.judge).
 OSCILLATION_GROWTH = "oscillation_growth"
 CABLE_LOAD_MODE = "cable_load_mode"
 ENERGY_AUDIT = "energy_audit"  # the energy balance does not close: results not trustworthy

@@ -41,11 +41,12 @@ Stability (``stable``). A window is judged unstable when any of these holds:
   inertia, so that a winch's start or stop is not an oscillation) grows: sigma over the last
   third of the window exceeds ``criteria.growth_limit`` times that over the first third, or
   ``criteria.mode_growth_limit`` times while the cable-load mode is excited (below) -- a
-  resonating mode still building up (fig. 6.15, 6.20) -- unless it stays below
-  ``criteria.growth_floor_ratio`` of F_c0 (the ratio of two small standard deviations of an
-  irregular sea is noise). The plain limit is loose because the cable-force variance of an
-  irregular sea fluctuates between thirds of a short window (x1.6 measured on a stable 500 m
-  run, 120 s window).
+  resonating mode still building up (fig. 6.15, 6.20), whatever its size. Without an excited
+  mode an oscillation that stays below ``criteria.growth_floor_ratio`` of F_c0 is not judged:
+  the ratio of two small standard deviations of an irregular sea is noise (a well-compensated
+  lowering's 100 s windows show x2-x12 at 0.1 % of F_c0). The plain limit is loose because the
+  cable-force variance of an irregular sea fluctuates between thirds of a short window (x1.6
+  measured on a stable 500 m run, 120 s window).
 
 Excited cable-load mode (warning event ``"cable_load_mode"``, fig. 6.13 / 6.15): the band
 omega_c / r .. omega_c * r around omega_c (6.3) at the window's mean length carries more than
@@ -348,34 +349,7 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
     snap = snap_load_peak(result.time_s[own], s["cable_force_N"][own], 2.0 * math.pi / omega_c)
     run_events = tuple(e for e in result.events if events_after_s < e.time_s <= events_until_s)
     kinds = {e.kind for e in run_events}
-    t_end = float(t[-1]) if t.size else float(result.time_s[-1])
-    judged: list[Event] = []
-    reasons: list[str] = []
-
-    stops = [e for e in run_events if e.kind in STOP_EVENTS]
-    if stops or (events_until_s == math.inf and not result.completed):
-        why = ("the cable was hauled in to its minimum length" if CABLE_MIN_LENGTH in kinds
-               else "a non-finite state")
-        at = stops[0].time_s if stops else float(result.time_s[-1])
-        reasons.append(f"the run stopped early at t = {at:g} s ({why})")
-    if n < MIN_WINDOW_SAMPLES:
-        start = float(t[0]) if t.size else result.analysis_start_s
-        reasons.append(f"the window from t = {start:g} s holds {n} output samples (at least "
-                       f"{MIN_WINDOW_SAMPLES} needed): too few to judge the run")
-        judged.append(Event(time_s=t_end, kind=ANALYSIS_WINDOW,
-                            detail=f"{n} samples after t = {start:g} s (sim.transient_s = "
-                                   f"{result.analysis_start_s:g} s); nothing to judge"))
-    error = float(result.energy_balance_error)
-    if error > criteria.energy_error_limit:  # NaN (a run stopped early) is judged by its stop
-        reasons.append(f"the energy audit does not close ({100 * error:.1f} % error, limit "
-                       f"{100 * criteria.energy_error_limit:g} %): the results are not "
-                       "trustworthy")
-        judged.append(Event(time_s=float(result.time_s[-1]), kind=ENERGY_AUDIT,
-                            detail=f"energy balance off by {100 * error:.1f} % of the energy "
-                                   "flows (a model or step-size problem)"))
-    unstable = [e for e in run_events if e.kind == UNSTABLE]
-    if unstable:
-        reasons.append(f'the plant reported "{UNSTABLE}" at {unstable[0].time_s:.1f} s')
+    reasons, judged = _trust(result, criteria, run_events, t, n, events_until_s)
     if slack > 0.0:
         reasons.append(f"the cable is slack {100 * slack:.1f} % of the window")
     saturated = float(np.mean(spool >= 1.0)) if spool.size else math.nan
@@ -384,11 +358,9 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
     mode_excited = (share > criteria.mode_share_limit
                     and velocity_ratio > criteria.mode_velocity_ratio)
     limit = criteria.mode_growth_limit if mode_excited else criteria.growth_limit
-    third = oscillation.size // 3
-    last_std = float(np.std(oscillation[-third:])) if third > 1 else 0.0
-    if growth > limit and last_std > criteria.growth_floor_ratio * f_static:
+    if _grows(criteria, oscillation, growth, limit, mode_excited, f_static):
         reasons.append(f"the cable-force oscillation grows x{growth:.2f} over the window")
-        judged.append(Event(time_s=t_end, kind=OSCILLATION_GROWTH,
+        judged.append(Event(time_s=float(t[-1]), kind=OSCILLATION_GROWTH,
                             detail=f"std(F_c - set point) last third / first third = "
                                    f"{growth:.2f} (limit {limit:g})"))
     if mode_excited:
@@ -440,6 +412,49 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
         utilisation=op.utilisation,
         events=run_events + tuple(judged),
     )
+
+
+def _trust(result: SimulationResult, criteria: CriteriaConfig, run_events: tuple[Event, ...],
+           t: np.ndarray, n: int, events_until_s: float) -> tuple[list[str], list[Event]]:
+    """Reasons (and judged events) not to trust a window: the run stopped early in it, the
+    plant reported "unstable" in it, too few samples, the run's energy audit does not close."""
+    reasons: list[str] = []
+    judged: list[Event] = []
+    end = float(result.time_s[-1])
+    stops = [e for e in run_events if e.kind in STOP_EVENTS]
+    if stops or (events_until_s == math.inf and not result.completed):
+        why = ("the cable was hauled in to its minimum length"
+               if any(e.kind == CABLE_MIN_LENGTH for e in stops) else "a non-finite state")
+        reasons.append(f"the run stopped early at t = {stops[0].time_s if stops else end:g} s "
+                       f"({why})")
+    if n < MIN_WINDOW_SAMPLES:
+        start = float(t[0]) if t.size else result.analysis_start_s
+        reasons.append(f"the window from t = {start:g} s holds {n} output samples (at least "
+                       f"{MIN_WINDOW_SAMPLES} needed): too few to judge the run")
+        judged.append(Event(time_s=float(t[-1]) if t.size else end, kind=ANALYSIS_WINDOW,
+                            detail=f"{n} samples after t = {start:g} s (sim.transient_s = "
+                                   f"{result.analysis_start_s:g} s); nothing to judge"))
+    error = float(result.energy_balance_error)
+    if error > criteria.energy_error_limit:  # NaN (a run stopped early) is judged by its stop
+        reasons.append(f"the energy audit does not close ({100 * error:.1f} % error, limit "
+                       f"{100 * criteria.energy_error_limit:g} %): the results are not "
+                       "trustworthy")
+        judged.append(Event(time_s=end, kind=ENERGY_AUDIT,
+                            detail=f"energy balance off by {100 * error:.1f} % of the energy "
+                                   "flows (a model or step-size problem)"))
+    unstable = [e for e in run_events if e.kind == UNSTABLE]
+    if unstable:
+        reasons.append(f'the plant reported "{UNSTABLE}" at {unstable[0].time_s:.1f} s')
+    return reasons, judged
+
+
+def _grows(criteria: CriteriaConfig, oscillation: np.ndarray, growth: float, limit: float,
+           mode_excited: bool, f_static: float) -> bool:
+    """The cable-force oscillation grows beyond ``limit`` (module docstring): a resonance
+    building up counts at any size, otherwise a small oscillation's ratio is noise."""
+    third = oscillation.size // 3
+    last_std = float(np.std(oscillation[-third:])) if third > 1 else 0.0
+    return growth > limit and (mode_excited or last_std > criteria.growth_floor_ratio * f_static)
 
 
 def _as_slice(samples: np.ndarray, n: int) -> slice | np.ndarray:

@@ -301,19 +301,25 @@ def test_a_window_just_long_enough_is_judged():
 
 # --- the judge (issue 16): one rule set for runs, lowering windows, sweep cells, the report -------
 
-def test_the_growth_floor_spares_a_small_oscillation_and_judges_a_large_one():
+def test_the_growth_floor_spares_a_small_oscillation_unless_the_cable_load_mode_resonates():
     """The same x2.5 envelope growth (60 -> 300 s, fig. 6.20) is unstable when its last third
-    reaches 2 % of F_c0 and stable when it stays below criteria.growth_floor_ratio = 1 %."""
+    reaches 2 % of F_c0 and stable when it stays below criteria.growth_floor_ratio = 1 % --
+    unless the load velocity is dominated by omega_c: a resonance building up counts at any
+    size."""
     f_c0 = static_cable_force(BASE)
+    omega_c = cable_load_frequency(BASE, BASE.cable.length_m)
+    mode = dict(load_velocity_m_s=lambda t: 0.4 * np.cos(omega_c * t))
 
-    def grows(peak):  # envelope grows linearly to `peak` x F_c0 at 300 s
-        return compute_metrics(regular(cable_force_N=lambda t: f_c0 * (
-            1.0 + peak * t / 300.0 * np.sin(W_WAVE * t))))
+    def grows(peak, **more):  # envelope grows linearly to `peak` x F_c0 at 300 s
+        return compute_metrics(regular(channels=dict(cable_force_N=lambda t: f_c0 * (
+            1.0 + peak * t / 300.0 * np.sin(W_WAVE * t)), **more)))
 
     small, large = grows(0.01), grows(0.04)  # sigma of the last third ~0.6 % and ~2.5 % F_c0
     assert small.cable_force_growth_ratio == pytest.approx(large.cable_force_growth_ratio)
     assert small.cable_force_growth_ratio > GROWTH_LIMIT
     assert small.stable and not large.stable
+    resonating = grows(0.01, **mode)
+    assert resonating.has_event("cable_load_mode") and not resonating.stable
 
 
 def test_growth_is_judged_about_the_set_point():
