@@ -1,14 +1,20 @@
-"""Frequency-domain figures of a :class:`analysis.design.DesignReport`.
+"""Frequency-domain figures of a :class:`analysis.design.DesignReport` and of P loops.
 
-Each function takes an optional matplotlib axis (or pair of axes for Bode) and returns the
-Figure, so figures can be embedded in reports or saved without the CLI::
+Each ``*_plot`` function follows :mod:`hcctrl.plotting`: it draws on the given ``ax`` (``axes``
+for the two panels of a Bode diagram), a new pyplot figure when None, and returns the Axes (a
+2 x 1 array of Axes for a Bode diagram, as ``control.bode_plot``). The Bode and Nyquist plots
+are ``control.bode_plot`` / ``control.nyquist_plot`` with the margins marked as python-control
+marks them. :data:`FIGURES` draws each design figure on a figure of its own, to save::
 
-    fig = plot_bode(design(config)); fig.savefig("bode.png")
+    fig = FIGURES["bode"](design(config)); save_figure(fig, "bode.png")
 
 This module never selects a backend; the CLI entry points use Agg.
 """
 
 from __future__ import annotations
+
+from functools import partial
+from typing import Any, Callable
 
 import control as ct
 import numpy as np
@@ -18,76 +24,104 @@ from matplotlib.figure import Figure
 from analysis.design import DesignReport
 from analysis.loop import ProportionalLoop
 from analysis.tension_feedback import GAIN_MARGIN_FACTOR, TensionSchedule
+from hcctrl.plotting import axes_or_new, new_figure, panels_or_new
+
+BODE_SIZE_IN = (7.5, 7.0)  # a new Bode diagram's figure [in]
+PLOT_SIZE_IN = (7.5, 3.8)  # a new one-panel figure [in]
+NYQUIST_SIZE_IN = (7.5, 5.0)  # equal axes: higher than the others [in]
 
 
-def _new_axes(n: int = 1):
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(n, 1, figsize=(7.5, 3.2 * n + 0.6), squeeze=False,
-                             sharex=n > 1, layout="constrained")
-    return fig, list(axes[:, 0])
+def _bode_grid(omega_h_rad_s: float) -> np.ndarray:
+    """Four decades around omega_h, the frequency grid of the Bode diagrams [rad/s]."""
+    return np.geomspace(1e-1, 1e3, 2000) * (omega_h_rad_s / 170.0)
 
 
-def _finish_bode(ax_mag: Axes, ax_ph: Axes, title: str) -> Figure:
-    """0 dB and -180 deg lines, labels, grids and legends of a Bode pair; its figure."""
-    ax_mag.axhline(0.0, color="k", lw=0.6)
-    ax_ph.axhline(-180.0, color="k", lw=0.6)
-    ax_mag.set_ylabel("magnitude [dB]")
-    ax_ph.set_ylabel("phase [deg]")
-    ax_ph.set_xlabel("frequency [rad/s]")
-    ax_mag.set_title(title)
-    for ax in (ax_mag, ax_ph):
-        ax.grid(True, which="both", alpha=0.3)
+def _loop_bode(loops: dict[str, ProportionalLoop], omega_rad_s: np.ndarray, axes: np.ndarray,
+               title: str) -> np.ndarray:
+    """``control.bode_plot`` of the loops on ``axes`` with their margins (python-control's
+    margin lines, and one line per loop under ``title``: GM and PM with their frequencies).
+    The margin lines name a loop by its system name ("P loop", or "loop k" of several; a
+    system name takes no '.'), the legend by its label."""
+    axes[0, 0].set_title(title)
+    names = ["P loop"] if len(loops) == 1 else [f"loop {k}" for k in range(1, len(loops) + 1)]
+    labels = list(loops) if len(loops) == 1 else [f"{n}: {lb}" for n, lb in zip(names, loops)]
+    ct.bode_plot([loop.loop.copy(name=n) for n, loop in zip(names, loops.values())],
+                 omega_rad_s, ax=axes, dB=True, label=labels, display_margins=True, title=False)
+    axes[0, 0].axhline(0.0, color="k", lw=0.6)
+    axes[1, 0].axhline(-180.0, color="k", lw=0.6)
+    for ax in axes[:, 0]:
         ax.legend(fontsize=8)
-    return ax_mag.figure
+    return axes
 
 
-def plot_bode(report: DesignReport, axes: tuple[Axes, Axes] | None = None) -> Figure:
-    """Bode diagram of the servo x_p/x_v of (6.33) and the P loop, margins marked."""
-    ax_mag, ax_ph = _new_axes(2)[1] if axes is None else axes
-    lin, loop = report.servo, report.loop
-    w = np.geomspace(1e-1, 1e3, 2000) * (lin.omega_h_rad_s / 170.0)
-    for sys, label in ((report.servo_tfs.spool_to_piston, "servo $x_p/x_v$ (6.33)"),
-                       (loop.loop, f"P loop $K_p G_v$, $K_p$ = {loop.K_p:.4g}")):
-        r = ct.frequency_response(sys, w)
-        ax_mag.semilogx(w, 20 * np.log10(np.abs(r.complex.ravel())), label=label)
-        ax_ph.semilogx(w, np.degrees(np.unwrap(np.angle(r.complex.ravel()))), label=label)
-    wpc, wgc = loop.phase_crossover_rad_s, loop.gain_crossover_rad_s
-    if np.isfinite(wpc):
-        ax_mag.vlines(wpc, -loop.gain_margin_dB, 0.0, color="C3", lw=2,
-                      label=f"GM = {loop.gain_margin_dB:.2f} dB at {wpc:.1f} rad/s")
-    if np.isfinite(wgc):
-        ax_ph.vlines(wgc, -180.0, -180.0 + loop.phase_margin_deg, color="C2", lw=2,
-                     label=f"PM = {loop.phase_margin_deg:.1f} deg at {wgc:.1f} rad/s")
-    return _finish_bode(ax_mag, ax_ph, "Servo (6.33) and proportional position loop")
+def bode_plot(report: DesignReport, axes: Any = None) -> np.ndarray:
+    """Bode diagram of the servo x_p/x_v of (6.33) and the P loop K_p G_v, the loop's gain and
+    phase margin marked (fig. 6.8).
+
+    Parameters
+    ----------
+    report : DesignReport
+    axes : array of 2 Axes, optional
+        Magnitude and phase axes; a new figure when None.
+
+    Returns
+    -------
+    ndarray
+        The 2 x 1 array of Axes drawn on (magnitude, phase).
+    """
+    axes = panels_or_new(axes, (2, 1), BODE_SIZE_IN, sharex=True)
+    w = _bode_grid(report.servo.omega_h_rad_s)
+    # the servo alone has no margins of interest (its gain is the loop's over K_p): no markers
+    ct.bode_plot(report.servo_tfs.spool_to_piston, w, ax=axes, dB=True,
+                 label="servo $x_p/x_v$ (6.33)", title=False)
+    loop = report.loop
+    return _loop_bode({f"P loop $K_p G_v$, $K_p$ = {loop.K_p:.4g}": loop}, w, axes,
+                      "Servo (6.33) and proportional position loop")
 
 
-def plot_nyquist(report: DesignReport, ax: Axes | None = None) -> Figure:
-    """Nyquist plot of the P loop with the critical point -1 (the integrator is indented)."""
-    ax = _new_axes()[1][0] if ax is None else ax
+def nyquist_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
+    """``control.nyquist_plot`` of the P loop: the critical point -1, the integrator indented,
+    the part beyond |L| = 2.5 scaled onto that circle; the phase crossover marked.
+
+    Parameters
+    ----------
+    report : DesignReport
+    ax : Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    ax = axes_or_new(ax, NYQUIST_SIZE_IN)
     loop = report.loop
     resp = ct.nyquist_response(loop.loop, warn_nyquist=False)
-    z = resp.response
-    ax.plot(z.real, z.imag, color="C0", label=f"$L(j\\omega)$, $K_p$ = {loop.K_p:.4g}")
-    ax.plot(z.real, -z.imag, color="C0", ls="--", label="$L(-j\\omega)$")
-    ax.plot([-1.0], [0.0], "r+", ms=14, mew=2, label="critical point -1")
+    ct.nyquist_plot(resp, ax=ax, label=f"$L(j\\omega)$, $K_p$ = {loop.K_p:.4g}",
+                    max_curve_magnitude=2.5, title=False)
     if np.isfinite(loop.gain_margin):
         ax.plot([-1.0 / loop.gain_margin], [0.0], "o", color="C3",
                 label=f"phase crossover, GM = {loop.gain_margin_dB:.2f} dB")
-    ax.set_xlim(-2.0, 1.0)
-    ax.set_ylim(-2.0, 2.0)
     ax.set_aspect("equal")
     ax.set_xlabel("Re L [-]")
     ax.set_ylabel("Im L [-]")
     ax.set_title(f"Nyquist, P loop ({resp.count} encirclements of -1)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="lower left")
-    return ax.figure
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    return ax
 
 
-def plot_root_locus(report: DesignReport, ax: Axes | None = None) -> Figure:
-    """Root locus of the servo loop over K_p, with the (6.37) and (6.36) gains marked."""
-    ax = _new_axes()[1][0] if ax is None else ax
+def root_locus_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
+    """Root locus of the servo loop over K_p (``control.root_locus_map``), with the (6.37)
+    and (6.36) gains marked.
+
+    Parameters
+    ----------
+    report : DesignReport
+    ax : Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     g_v = report.servo_tfs.spool_to_piston
     gains = np.geomspace(1e-3, 3.0, 600) * report.K_p_limit
     loci = ct.root_locus_map(g_v, gains).loci
@@ -109,12 +143,22 @@ def plot_root_locus(report: DesignReport, ax: Axes | None = None) -> Figure:
     ax.set_title("Root locus of the proportional servo loop")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="lower left")
-    return ax.figure
+    return ax
 
 
-def plot_resonance(report: DesignReport, ax: Axes | None = None) -> Figure:
-    """w_c(L) (6.3) against the wave band, with the resonance lengths marked."""
-    ax = _new_axes()[1][0] if ax is None else ax
+def resonance_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
+    """w_c(L) (6.3) against the wave band, with the resonance lengths marked.
+
+    Parameters
+    ----------
+    report : DesignReport
+    ax : Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     m = report.resonance
     ax.loglog(m.lengths_m, m.omega_c_rad_s, color="C0", label=r"$\omega_c(L)$, cable mass ignored")
     if report.config.cable.mass_per_length_kg_m > 0.0:
@@ -138,17 +182,42 @@ def plot_resonance(report: DesignReport, ax: Axes | None = None) -> Figure:
     ax.set_title("Cable-load resonance map (6.3)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    return ax.figure
+    return ax
 
 
-FIGURES = {"bode": plot_bode, "nyquist": plot_nyquist, "rlocus": plot_root_locus,
-           "resonance": plot_resonance}
+def _design_figure(plot: Callable[..., Any], report: DesignReport) -> Figure:
+    """``plot`` of ``report`` on a figure of its own (no pyplot state), to save."""
+    if plot is bode_plot:
+        fig = new_figure(*BODE_SIZE_IN)
+        bode_plot(report, fig.subplots(2, 1, sharex=True, squeeze=False))
+    else:
+        fig = new_figure(*(NYQUIST_SIZE_IN if plot is nyquist_plot else PLOT_SIZE_IN))
+        plot(report, fig.add_subplot())
+    return fig
 
 
-def plot_tension_schedule(schedule: TensionSchedule, ax: Axes | None = None) -> Figure:
+# the figures of ``hcctrl bode|nyquist|rlocus|resonance`` and the report's design figures:
+# name -> design report -> Figure
+FIGURES: dict[str, Callable[[DesignReport], Figure]] = {
+    name: partial(_design_figure, plot) for name, plot in (
+        ("bode", bode_plot), ("nyquist", nyquist_plot), ("rlocus", root_locus_plot),
+        ("resonance", resonance_plot))}
+
+
+def tension_schedule_plot(schedule: TensionSchedule, ax: Axes | None = None) -> Axes:
     """Tension-gain schedule over cable length: K_I stability limits, the recommended K_I
-    (maximum predicted attenuation inside 6 dB margins) and, where recommended, K_P."""
-    ax = _new_axes()[1][0] if ax is None else ax
+    (maximum predicted attenuation inside 6 dB margins) and, where recommended, K_P.
+
+    Parameters
+    ----------
+    schedule : TensionSchedule
+    ax : Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     lengths = np.array([p.length_m for p in schedule.points])
     lower = np.array([p.integral_gain_lower_limit for p in schedule.points])
     upper = np.array([p.integral_gain_upper_limit for p in schedule.points])
@@ -172,31 +241,27 @@ def plot_tension_schedule(schedule: TensionSchedule, ax: Axes | None = None) -> 
     ax.set_title("Cable-tension feedback schedule (6.7)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    return ax.figure
+    return ax
 
 
-def plot_loop_bode(loops: dict[str, ProportionalLoop], omega_h_rad_s: float,
-                   axes: tuple[Axes, Axes] | None = None) -> Figure:
-    """Bode diagram of several P loops (e.g. with and without spool dynamics), each with its
-    gain margin marked at its phase crossover.
+def loop_bode_plot(loops: dict[str, ProportionalLoop], omega_h_rad_s: float,
+                   axes: Any = None) -> np.ndarray:
+    """``control.bode_plot`` of several P loops (e.g. with and without spool dynamics), each
+    with its gain and phase margin marked as python-control marks them.
 
     Parameters
     ----------
     loops : dict of label -> ProportionalLoop
     omega_h_rad_s : float
         Hydraulic natural frequency, centres the frequency grid [rad/s].
-    axes : (Axes, Axes), optional
-        Magnitude and phase axes.
+    axes : array of 2 Axes, optional
+        Magnitude and phase axes; a new figure when None.
+
+    Returns
+    -------
+    ndarray
+        The 2 x 1 array of Axes drawn on (magnitude, phase).
     """
-    ax_mag, ax_ph = _new_axes(2)[1] if axes is None else axes
-    w = np.geomspace(1e-1, 1e3, 2000) * (omega_h_rad_s / 170.0)
-    for i, (label, loop) in enumerate(loops.items()):
-        r = ct.frequency_response(loop.loop, w).complex.ravel()
-        colour = f"C{i}"
-        ax_mag.semilogx(w, 20 * np.log10(np.abs(r)), colour, label=label)
-        ax_ph.semilogx(w, np.degrees(np.unwrap(np.angle(r))), colour, label=label)
-        if np.isfinite(loop.phase_crossover_rad_s):
-            ax_mag.vlines(loop.phase_crossover_rad_s, -loop.gain_margin_dB, 0.0, colour, lw=2,
-                          alpha=0.6, label=f"GM = {loop.gain_margin_dB:.2f} dB at "
-                                           f"{loop.phase_crossover_rad_s:.1f} rad/s")
-    return _finish_bode(ax_mag, ax_ph, "P loop $K_p S(s) G_v(s)$ with the spool dynamics S")
+    axes = panels_or_new(axes, (2, 1), BODE_SIZE_IN, sharex=True)
+    return _loop_bode(loops, _bode_grid(omega_h_rad_s), axes,
+                      "P loop $K_p S(s) G_v(s)$ with the spool dynamics S")

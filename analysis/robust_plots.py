@@ -1,27 +1,37 @@
 """Figure of a :class:`analysis.robust.RobustDesign`: margin over beta, damping over L.
 
-Takes an optional pair of matplotlib axes and returns the Figure; never selects a backend.
+Follows :mod:`hcctrl.plotting` (an optional pair of axes, returns them); never selects a
+backend.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
-from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 
 from analysis.robust import REQUIRED_GAIN_MARGIN_DB, RobustDesign
+from hcctrl.plotting import panels_or_new
 
 
-def plot_robust_margins(robust: RobustDesign,
-                        axes: tuple[Axes, Axes] | None = None) -> Figure:
+def robust_margins_plot(robust: RobustDesign, axes: Any = None) -> np.ndarray:
     """Left: P-loop gain margin over the bulk modulus at every point (nominal and robust K_p),
     the 6 dB requirement marked. Right: cable-load mode damping over the cable length for the
-    lightest and heaviest load (least over the other parameters)."""
-    if axes is None:
-        import matplotlib.pyplot as plt
+    lightest and heaviest load (least over the other parameters).
 
-        fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8), layout="constrained")
-    ax_gm, ax_z = axes
+    Parameters
+    ----------
+    robust : RobustDesign
+    axes : array of 2 Axes, optional
+        Left and right panel; a new figure when None.
+
+    Returns
+    -------
+    ndarray
+        The 1 x 2 array of Axes drawn on.
+    """
+    axes = panels_or_new(axes, (1, 2), (9.0, 3.8))
+    ax_gm, ax_z = axes[0]
     beta = np.array([p.values["supply.oil_bulk_modulus_Pa"] for p in robust.points]) / 1e9
     for design, marker, label in (("nominal", "o", f"nominal K_p = {robust.nominal_gains.kp:.3g}"),
                                   ("robust", "s", f"robust K_p = {robust.robust_gains.kp:.3g}")):
@@ -44,4 +54,4 @@ def plot_robust_margins(robust: RobustDesign,
     ax_z.set_xlabel("cable length L [m]")
     ax_z.set_ylabel("cable-load mode damping (least)")
     ax_z.legend(fontsize=7)
-    return ax_gm.figure
+    return axes

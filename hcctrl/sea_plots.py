@@ -1,6 +1,7 @@
 """Plots of the sea state and the crane-tip motion (thesis figs. 3.1 and 3.2).
 
-Compute lives in :mod:`hcctrl.vessel`; these functions only draw, each on an optional ``ax``.
+Compute lives in :mod:`hcctrl.vessel`; these ``*_plot`` functions only draw, each on an
+optional ``ax``, and return it (:mod:`hcctrl.plotting`).
 """
 
 from __future__ import annotations
@@ -8,19 +9,14 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.axes import Axes
 
+from hcctrl.plotting import axes_or_new
 from hcctrl.tip_motion import TipMotion
 from hcctrl.vessel import TipHeaveSpectrum
 
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots(figsize=(8, 4))
-    return ax
+PLOT_SIZE_IN = (8.0, 4.0)  # a new figure [in]
 
 
-def plot_heave_spectra(spectrum: TipHeaveSpectrum, ax: Axes | None = None) -> Axes:
+def heave_spectra_plot(spectrum: TipHeaveSpectrum, ax: Axes | None = None) -> Axes:
     """Wave spectrum S(w) and crane-tip heave spectrum S_tip(w) = |H_tip|^2 S(w) (fig. 3.1).
 
     Parameters
@@ -29,7 +25,7 @@ def plot_heave_spectra(spectrum: TipHeaveSpectrum, ax: Axes | None = None) -> Ax
         From :func:`hcctrl.vessel.tip_heave_spectrum`.
     ax : Axes, optional
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     if spectrum.wave_m2s_per_rad is not None:
         ax.plot(spectrum.omega_rad_s, spectrum.wave_m2s_per_rad, label="wave elevation S(ω)")
     ax.plot(spectrum.omega_rad_s, spectrum.tip_m2s_per_rad,
@@ -42,7 +38,7 @@ def plot_heave_spectra(spectrum: TipHeaveSpectrum, ax: Axes | None = None) -> Ax
     return ax
 
 
-def plot_tip_heave(tip: TipMotion, duration_s: float = 120.0, ax: Axes | None = None,
+def tip_heave_plot(tip: TipMotion, duration_s: float = 120.0, ax: Axes | None = None,
                    samples: int = 2400) -> Axes:
     """Excerpt of the crane-tip heave time series (3.11) (fig. 3.2).
 
@@ -55,7 +51,7 @@ def plot_tip_heave(tip: TipMotion, duration_s: float = 120.0, ax: Axes | None = 
     samples : int
         Points drawn.
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     t = np.linspace(0.0, duration_s, samples)
     if tip.is_sampled:
         t = t[t <= tip.time_s[-1]]

@@ -12,9 +12,9 @@ from matplotlib.figure import Figure  # noqa: E402
 
 from hcctrl import load_config  # noqa: E402
 from hcctrl.app.runs import verification_run  # noqa: E402
-from hcctrl.sea_plots import plot_tip_heave  # noqa: E402
+from hcctrl.sea_plots import tip_heave_plot  # noqa: E402
 from hcctrl.vessel import crane_tip_motion  # noqa: E402
-from sim.plots import plot_cable_force, plot_heave, plot_pressures, plot_supply_pressure  # noqa: E402
+from sim.plots import cable_force_plot, heave_plot, pressures_plot, supply_pressure_plot  # noqa: E402
 
 
 def _figure(height: float = 3.6) -> tuple[Figure, object]:
@@ -27,7 +27,7 @@ def test_long_tip_heave_title_stays_inside_the_figure():
     tip = crane_tip_motion(load_config())
     assert len(tip.description) > 80  # longer than one line of an 8-inch figure
     fig, ax = _figure()
-    plot_tip_heave(tip, duration_s=60.0, ax=ax)
+    tip_heave_plot(tip, duration_s=60.0, ax=ax)
     renderer = fig.canvas.get_renderer()
     fig.draw(renderer)
     title = ax.title.get_window_extent(renderer)
@@ -42,8 +42,8 @@ def short_run():
                                                    "sim.ramp_s=2"])).result
 
 
-@pytest.mark.parametrize("plot", [plot_heave, plot_cable_force, plot_pressures,
-                                  plot_supply_pressure])
+@pytest.mark.parametrize("plot", [heave_plot, cable_force_plot, pressures_plot,
+                                  supply_pressure_plot])
 def test_time_plot_legend_is_off_the_data(short_run, plot):
     fig, ax = _figure(4.5)
     plot(short_run, ax)

@@ -8,13 +8,13 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 
 from hcctrl.config import load_config  # noqa: E402
-from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave  # noqa: E402
+from hcctrl.sea_plots import heave_spectra_plot, tip_heave_plot  # noqa: E402
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum  # noqa: E402
 
 
 def test_spectra_plot_draws_wave_and_tip_spectra_3_10():
     spec = tip_heave_spectrum(load_config())
-    ax = plot_heave_spectra(spec)
+    ax = heave_spectra_plot(spec)
     lines = ax.get_lines()
     assert len(lines) == 2
     np.testing.assert_array_equal(lines[1].get_ydata(), spec.tip_m2s_per_rad)
@@ -23,7 +23,7 @@ def test_spectra_plot_draws_wave_and_tip_spectra_3_10():
 
 def test_tip_heave_plot_shows_the_realisation_3_11():
     tip = crane_tip_motion(load_config())
-    ax = plot_tip_heave(tip, duration_s=60.0, samples=601)
+    ax = tip_heave_plot(tip, duration_s=60.0, samples=601)
     x, y = ax.get_lines()[0].get_data()
     np.testing.assert_allclose(y, tip.heave(x))
     assert x[-1] == 60.0

@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 OMEGA_GRID_RAD_S = np.logspace(-1.0, 3.0, 401)  # the 0.1-1000 rad/s comparison band
+LINEARIZATION_FIGURE_SIZE_IN = (8.0, 6.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,15 +92,39 @@ def linearization_check(config: Config, omega_rad_s: np.ndarray = OMEGA_GRID_RAD
                               magnitude_deviation_max_dB=deviation)
 
 
-def linearization_figure(check: LinearizationCheck) -> "Figure":
-    """Bode overlay of the linearised plant on the (6.33) transfer function (fig. 6.7)."""
-    from matplotlib.figure import Figure
+def linearization_plot(check: LinearizationCheck, axes: Any = None) -> np.ndarray:
+    """``control.bode_plot`` of the linearised plant over the (6.33) transfer function on the
+    check's grid (fig. 6.7); no margins (x_v -> x_p is the open servo, not a loop).
 
-    from sim.plots import plot_bode_overlay
+    Parameters
+    ----------
+    check : LinearizationCheck
+    axes : array of 2 Axes, optional
+        Magnitude and phase axes; a new figure when None.
 
-    fig = Figure(figsize=(8.0, 6.0), layout="constrained")
-    plot_bode_overlay({"nonlinear plant, linearised at rest": check.plant,
-                       "(6.33) transfer function": check.reference}, check.omega_rad_s,
-                      (fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2)),
-                      title="Servo x_v -> x_p: linearised plant vs (6.33) (fig. 6.7)")
+    Returns
+    -------
+    ndarray
+        The 2 x 1 array of Axes drawn on (magnitude, phase).
+    """
+    from hcctrl.plotting import panels_or_new
+
+    axes = panels_or_new(axes, (2, 1), LINEARIZATION_FIGURE_SIZE_IN, sharex=True)
+    axes[0, 0].set_title("Servo x_v -> x_p: linearised plant vs (6.33) (fig. 6.7)")
+    drawn = ct.bode_plot([check.plant, check.reference], check.omega_rad_s, ax=axes, dB=True,
+                         label=["nonlinear plant, linearised at rest",
+                                "(6.33) transfer function"], title=False)
+    # the two curves lie on each other where the check passes: the reference dashed on top
+    for ax, (_, reference) in zip(axes[:, 0], drawn.lines[:, 0]):
+        reference.set_linestyle("--")
+        ax.legend(loc="lower left", fontsize="small")
+    return axes
+
+
+def linearization_figure(check: LinearizationCheck) -> Figure:
+    """:func:`linearization_plot` on a figure of its own, to save."""
+    from hcctrl.plotting import new_figure
+
+    fig = new_figure(*LINEARIZATION_FIGURE_SIZE_IN)
+    linearization_plot(check, fig.subplots(2, 1, sharex=True, squeeze=False))
     return fig

@@ -1,8 +1,9 @@
 """Figures of a lowering against cable length: tension envelope, attenuation, piston stroke.
 
-Each ``plot_*`` function draws on the given matplotlib ``ax`` (a new figure when None) and
-returns it; the lengths where omega_c(L) of (6.3) lies in the wave band are shaded.
-:func:`save_lowering_figures` writes the set as PNGs through plain Figure objects.
+Each ``*_plot`` function follows :mod:`hcctrl.plotting`: it draws on the given matplotlib
+``ax`` (a new figure when None) and returns it; the lengths where omega_c(L) of (6.3) lies in
+the wave band are shaded. :func:`save_lowering_figures` writes the set as PNGs with
+:func:`hcctrl.plotting.save_figure`.
 """
 
 from __future__ import annotations
@@ -14,16 +15,12 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from hcctrl.plotting import axes_or_new, new_figure, save_figure
+
 if TYPE_CHECKING:
     from hcctrl.app.lowering import LoweringRun
 
-
-def _axes(ax: Axes | None) -> Axes:
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        ax = plt.figure().add_subplot()
-    return ax
+PLOT_SIZE_IN = (8.0, 4.5)  # a new figure of one plot [in]
 
 
 def _payout(run: LoweringRun) -> list:
@@ -49,9 +46,9 @@ def _limits(ax: Axes, run: LoweringRun) -> None:
     ax.set_xlabel("cable length L [m]")
 
 
-def plot_tension_envelope(run: LoweringRun, ax: Axes | None = None) -> Axes:
+def tension_envelope_plot(run: LoweringRun, ax: Axes | None = None) -> Axes:
     """Cable force min / max per window and its static value F_c0(L) [kN] against L."""
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     windows = _payout(run)
     mid = _mid(windows)
     lo = np.array([w.cable_force_min_N for w in windows]) / 1e3
@@ -72,9 +69,9 @@ def plot_tension_envelope(run: LoweringRun, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def plot_window_attenuation(run: LoweringRun, ax: Axes | None = None) -> Axes:
+def window_attenuation_plot(run: LoweringRun, ax: Axes | None = None) -> Axes:
     """Attenuation (std form, detrended) per window [%] against L."""
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     windows = _payout(run)
     ax.step(_mid(windows), [100.0 * w.attenuation for w in windows], where="mid", color="C0",
             label="1 - sigma(z_lo) / sigma(z_tip) per window")
@@ -85,9 +82,9 @@ def plot_window_attenuation(run: LoweringRun, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def plot_stroke(run: LoweringRun, ax: Axes | None = None) -> Axes:
+def stroke_plot(run: LoweringRun, ax: Axes | None = None) -> Axes:
     """Piston position x_p against L (whole run) with the stroke limits."""
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     s = run.result.series
     ax.plot(s["cable_length_m"], s["piston_position_m"], color="C2", lw=0.4, label="x_p")
     half = 0.5 * run.result.config.active.stroke_m
@@ -103,13 +100,13 @@ def plot_stroke(run: LoweringRun, ax: Axes | None = None) -> Axes:
 
 def _tension_and_attenuation(run: LoweringRun, fig: Figure) -> None:
     top, bottom = fig.subplots(2, 1, sharex=True)
-    plot_tension_envelope(run, top)
+    tension_envelope_plot(run, top)
     top.set_xlabel("")
-    plot_window_attenuation(run, bottom)
+    window_attenuation_plot(run, bottom)
 
 
 def _stroke(run: LoweringRun, fig: Figure) -> None:
-    plot_stroke(run, fig.add_subplot())
+    stroke_plot(run, fig.add_subplot())
 
 
 LOWERING_FIGURES: dict[str, Callable[[LoweringRun, Figure], None]] = {
@@ -118,15 +115,13 @@ LOWERING_FIGURES: dict[str, Callable[[LoweringRun, Figure], None]] = {
 }
 
 
-def save_lowering_figures(run: LoweringRun, directory: str | Path,
-                          dpi: int = 120) -> dict[str, Path]:
-    """Render :data:`LOWERING_FIGURES` as ``<directory>/<name>.png``; name -> path."""
+def save_lowering_figures(run: LoweringRun, directory: str | Path) -> dict[str, Path]:
+    """Write :data:`LOWERING_FIGURES` as ``<directory>/<name>.png``; name -> path."""
     paths: dict[str, Path] = {}
     for name, draw in LOWERING_FIGURES.items():
-        fig = Figure(figsize=(8.0, 6.0 if name == "lowering_tension" else 4.5),
-                     layout="constrained")
+        fig = new_figure(8.0, 6.0 if name == "lowering_tension" else 4.5)
         draw(run, fig)
         path = Path(directory) / f"{name}.png"
-        fig.savefig(path, dpi=dpi)
+        save_figure(fig, path)
         paths[name] = path
     return paths

@@ -24,21 +24,19 @@ def run_plot(name: str, args: argparse.Namespace, config: Config) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from matplotlib.backend_bases import FigureCanvasBase
 
     from analysis.design import design
     from analysis.plots import FIGURES
+    from hcctrl.plotting import save_figure
 
     path = resolve_output_file(args.out, "--out", f"{name}.png",
                                tuple(FigureCanvasBase.get_supported_filetypes()))
     fig = FIGURES[name](design(config))
     try:
-        fig.savefig(path, dpi=120)
+        save_figure(fig, path)
     except OSError as exc:  # e.g. the disk filled up, or the folder went away meanwhile
         raise ConfigError("--out", str(args.out), f"expected a writable file ({exc.strerror})") from None
-    finally:
-        plt.close(fig)
     if args.json:
         print(json.dumps({"figure": str(path)}))
     else:

@@ -119,12 +119,13 @@ def _run_linearize(args: argparse.Namespace, config: Config, out: OutputFolder |
     import matplotlib
 
     from hcctrl.app.linearization_check import linearization_check, linearization_figure
+    from hcctrl.plotting import save_figure
 
     matplotlib.use("Agg")
     check = linearization_check(config)
     fig = linearization_figure(check)
     path = (Path(".") if out is None else out.path) / LINEARIZE_FIGURE
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path)
     if out is not None:
         out.record([path])
     if args.json:

@@ -24,7 +24,6 @@ HELP = ("operability map: one nonlinear run per H_s x T_p x cable length x seed,
         "[criteria]; optional weather window from a scatter table")
 EXAMPLE = "hcctrl sweep --hs 0.5:5:0.5 --tp 4:16:1 --length 100,500,1500 --seeds 3 --out sweep1"
 FIGURES = ("operability_map.png", "limiting_hs.png", "dynamic_amplification.png")
-FIGURE_DPI = 110
 SPECTRA = ("jonswap", "pm", "torsethaugen", "mpm")
 DAF_LABEL = "0027/ND offshore in-air DAF"
 
@@ -122,23 +121,24 @@ def sweep_figures(result: SweepResult, config: Config) -> dict[str, bytes]:
     from matplotlib.figure import Figure
 
     from hcctrl.app.sweep.plots import (
-        plot_dynamic_amplification,
-        plot_limiting_hs,
-        plot_operability_map,
+        dynamic_amplification_plot,
+        limiting_hs_plot,
+        operability_map_figure,
     )
+    from hcctrl.plotting import new_figure, save_figure
 
     def png(fig: Figure) -> bytes:
         buf = io.BytesIO()
-        fig.savefig(buf, dpi=FIGURE_DPI, format="png")
+        save_figure(fig, buf)
         return buf.getvalue()
 
     g = result.grid
-    limiting = Figure(figsize=(8.5, 4.5), layout="constrained")
-    plot_limiting_hs(result.limits, ax=limiting.add_subplot())
-    daf = Figure(figsize=(8.0, 4.2), layout="constrained")
-    plot_dynamic_amplification(g, result.points, offshore_in_air_daf(config.load.mass_kg),
+    limiting = new_figure(8.5, 4.5)
+    limiting_hs_plot(result.limits, ax=limiting.add_subplot())
+    daf = new_figure(8.0, 4.2)
+    dynamic_amplification_plot(g, result.points, offshore_in_air_daf(config.load.mass_kg),
                                DAF_LABEL, ax=daf.add_subplot())
-    return {FIGURES[0]: png(plot_operability_map(g, result.points, result.limits)),
+    return {FIGURES[0]: png(operability_map_figure(g, result.points, result.limits)),
             FIGURES[1]: png(limiting), FIGURES[2]: png(daf)}
 
 

@@ -23,7 +23,6 @@ EXAMPLE = ("hcctrl window --sweep sweep1 --hindcast buoy_46042_2023.txt "
            "--alpha examples/alpha_dnv_rules_examples.csv --out sweep1-window")
 OUTPUTS = {"hindcast": ("window.json", "window.png"), "forecast": ("forecast.json", "forecast.png")}
 OWN_FILES = frozenset(name for names in OUTPUTS.values() for name in names)
-FIGURE_DPI = 110
 MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
 
 
@@ -93,20 +92,15 @@ def _write_outputs(out: str, mode: str, payload: str, analysis) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
-    from matplotlib.figure import Figure
-
-    from hcctrl.app.window.plots import plot_forecast, window_figure
+    from hcctrl.app.window.plots import forecast_figure, window_figure
+    from hcctrl.plotting import save_figure
 
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     json_name, figure_name = OUTPUTS[mode]
-    if mode == "hindcast":
-        fig = window_figure(analysis)
-    else:
-        fig = Figure(figsize=(8.0, 4.0), layout="constrained")
-        plot_forecast(analysis, ax=fig.add_subplot())
+    fig = window_figure(analysis) if mode == "hindcast" else forecast_figure(analysis)
     for name, write in ((json_name, lambda p: p.write_text(payload, encoding="utf-8")),
-                        (figure_name, lambda p: fig.savefig(p, dpi=FIGURE_DPI, format="png"))):
+                        (figure_name, lambda p: save_figure(fig, p, format="png"))):
         tmp = folder / (name + ".tmp")
         write(tmp)
         tmp.replace(folder / name)

@@ -16,12 +16,12 @@ from matplotlib.figure import Figure as MplFigure
 
 from analysis.design import design as linear_design
 from analysis.plots import FIGURES as DESIGN_FIGURES
-from analysis.plots import plot_tension_schedule
+from analysis.plots import tension_schedule_plot
 from analysis.tension_feedback import tension_gain_schedule
 from hcctrl.app.linearization_check import linearization_check, linearization_figure
 from hcctrl.app.report.document import Document
 from hcctrl.app.report.drift import drift_section
-from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
+from hcctrl.app.report.figures import FigureFolder, new_figure
 from hcctrl.app.report.lowering import lowering_section
 from hcctrl.app.report.plan import (
     CONFIGURED_RUNS,
@@ -42,7 +42,7 @@ from hcctrl.app.report.weather_section import weather_section
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.window import HindcastAnalysis
 from hcctrl.config import Config, load_config
-from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave
+from hcctrl.sea_plots import heave_spectra_plot, tip_heave_plot
 from hcctrl.sea_report import sea_report
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
 
@@ -102,7 +102,7 @@ def build_report(config: Config, staging: Path, progress: Progress,
 
             def draw_spectra() -> MplFigure:
                 fig, ax = new_figure()
-                plot_heave_spectra(spectrum, ax=ax)
+                heave_spectra_plot(spectrum, ax=ax)
                 return fig
 
             sea_figs.append(figs.save("sea_spectra", draw_spectra,
@@ -112,7 +112,7 @@ def build_report(config: Config, staging: Path, progress: Progress,
 
         def draw_tip() -> MplFigure:
             fig, ax = new_figure(height=3.6)
-            plot_tip_heave(tip, duration_s=excerpt, ax=ax)
+            tip_heave_plot(tip, duration_s=excerpt, ax=ax)
             return fig
 
         sea_figs.append(figs.save("tip_heave", draw_tip,
@@ -131,7 +131,7 @@ def build_report(config: Config, staging: Path, progress: Progress,
                  "Cable–load resonance ω_c(L) against the wave band (6.3)"),
             )}
         design_figs["tension_schedule"] = figs.save(
-            "design_tension_schedule", lambda: plot_tension_schedule(schedule),
+            "design_tension_schedule", lambda: tension_schedule_plot(schedule).figure,
             "Cable-tension feedback: stability limits and recommended K_I over cable length")
 
     with progress.step("nonlinear plant linearised at rest (fig. 6.7)"):
@@ -153,9 +153,9 @@ def build_report(config: Config, staging: Path, progress: Progress,
     with progress.step("lowering, scheduled and fixed tension gains"):
         lowering, lowering_summary = lowering_section(config, figs.folder, schedule)
     with progress.step("tension feedback on a 5 % load-mass error"):
-        drift, drift_summary = drift_section(config, figs.folder, FIGURE_DPI)
+        drift, drift_summary = drift_section(config, figs.folder)
     with progress.step("robustness over the parameter uncertainty"):
-        robustness, robustness_summary = robustness_section(config, figs.folder, FIGURE_DPI)
+        robustness, robustness_summary = robustness_section(config, figs.folder)
     with progress.step("sensing and valve: delay, feedforward, compensation, spool"):
         sensing, sensing_summary = sensing_section(config, figs.save)
     appended = [lowering, drift, robustness, sensing]

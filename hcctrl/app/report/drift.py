@@ -17,6 +17,7 @@ from matplotlib.figure import Figure as MplFigure
 from analysis.controller_resolution import recommended_tension_design, resolve_controller
 from hcctrl.app.report.document import Figure, Paragraph, Section
 from hcctrl.config import Config
+from hcctrl.plotting import save_figure
 from sim import run_simulation
 from sim.metrics import compute_metrics
 
@@ -25,8 +26,7 @@ DURATION_S = 120.0
 FIGURE_NAME = "tension_drift"
 
 
-def drift_section(config: Config, figures_folder: Path,
-                  figure_dpi: int = 110) -> tuple[Section, dict[str, Any]]:
+def drift_section(config: Config, figures_folder: Path) -> tuple[Section, dict[str, Any]]:
     """Two runs of the configured sea with a 5 % load-mass error: the recommended tension gains
     with a plain integral (F_c0 fixed at the estimate) and with the remedy.
 
@@ -35,7 +35,6 @@ def drift_section(config: Config, figures_folder: Path,
     config : Config
     figures_folder : Path
         Where the figure PNG is written.
-    figure_dpi : int
     """
     # the design for the load-mass estimate with this error: it meets the piston band but not
     # the load-drift bound (the reason for the measured estimate), so the design without that
@@ -73,7 +72,7 @@ def drift_section(config: Config, figures_folder: Path,
     ax.set_ylabel("piston x_p [m] (0 = mid-stroke)")
     ax.legend(fontsize=8)
     path = figures_folder / f"{FIGURE_NAME}.png"
-    fig.savefig(path, dpi=figure_dpi)
+    save_figure(fig, path)
 
     payload = {name: {"piston_mean_m": m.piston_mean_m, "piston_min_m": m.piston_min_m,
                       "piston_max_m": m.piston_max_m, "end_stop_hit": m.end_stop_hit,

@@ -8,8 +8,7 @@ from typing import Any, Callable
 from matplotlib.figure import Figure as MplFigure
 
 from hcctrl.app.report.document import Figure
-
-FIGURE_DPI = 110
+from hcctrl.plotting import save_figure
 
 
 def new_figure(width: float = 8.0, height: float = 4.2) -> tuple[MplFigure, Any]:
@@ -31,7 +30,7 @@ class FigureFolder:
 
         fig = draw()
         path = self.folder / f"{name}.png"
-        fig.savefig(path, dpi=FIGURE_DPI)
+        save_figure(fig, path)
         plt.close(fig)  # some plotters draw through pyplot, which would keep the figure
         return Figure(path, caption)
 

@@ -17,10 +17,10 @@ from matplotlib.figure import Figure as MplFigure
 
 from analysis.tension_feedback import TensionSchedule
 from hcctrl.app.lowering import LoweringRun, lowering_run
-from hcctrl.app.lowering_plots import plot_stroke, plot_tension_envelope, plot_window_attenuation
+from hcctrl.app.lowering_plots import stroke_plot, tension_envelope_plot, window_attenuation_plot
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
-from hcctrl.app.report.figures import FIGURE_DPI
 from hcctrl.config import Config
+from hcctrl.plotting import save_figure
 
 MODES = ("scheduled", "fixed")
 
@@ -44,7 +44,7 @@ def _figure(folder: Path, name: str, runs: dict[str, LoweringRun], plot, caption
     for ax, run in zip(fig.subplots(len(runs), 1, sharex=True), runs.values()):
         plot(run, ax)
     path = folder / f"{name}.png"
-    fig.savefig(path, dpi=FIGURE_DPI)
+    save_figure(fig, path)
     return Figure(path, caption)
 
 
@@ -83,12 +83,12 @@ def lowering_section(config: Config, figures_folder: Path,
                "largest force swing", "spool saturated (max)", "energy error"],
               [_summary_row(r) for r in runs.values()],
               "Lowering, scheduled against fixed tension gains", verdict_column=1),
-        _figure(figures_folder, "lowering_tension", runs, plot_tension_envelope,
+        _figure(figures_folder, "lowering_tension", runs, tension_envelope_plot,
                 "Cable-force envelope per window against cable length, resonance band "
                 "shaded (top: scheduled, bottom: fixed gains)", 3.4),
-        _figure(figures_folder, "lowering_attenuation", runs, plot_window_attenuation,
+        _figure(figures_folder, "lowering_attenuation", runs, window_attenuation_plot,
                 "Attenuation per window against cable length (std form, detrended)", 2.6),
-        _figure(figures_folder, "lowering_stroke", runs, plot_stroke,
+        _figure(figures_folder, "lowering_stroke", runs, stroke_plot,
                 "Piston position against cable length with the stroke limits", 2.6),
     ]
     summary = {mode: run.payload() for mode, run in runs.items()}

@@ -15,10 +15,10 @@ from analysis.controller_resolution import resolved_position_gain
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
 from hcctrl.app.report.document import Figure
-from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
+from hcctrl.app.report.figures import FigureFolder, new_figure
 from hcctrl.app.runs import VerificationRun, set_arguments, verification_run
 from hcctrl.config import Config
-from sim.plots import plot_heave, save_run_figures
+from sim.plots import heave_plot, save_run_figures
 
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
 FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
@@ -145,7 +145,7 @@ def thesis_specs(schedule: TensionSchedule, config: Config) -> list[RunSpec]:
 
 def _heave_excerpt(result: Any) -> MplFigure:
     fig, ax = new_figure(height=3.6)
-    plot_heave(result, ax=ax)
+    heave_plot(result, ax=ax)
     end = float(result.time_s[-1])
     ax.set_xlim(max(end - EXCERPT_S, 0.0), end)
     return fig
@@ -159,7 +159,7 @@ def run_spec(spec: RunSpec, base: Config, figs: FigureFolder | None = None) -> R
     if figs is not None:
         tmp = figs.folder / f".{spec.key}"
         tmp.mkdir()
-        for name, path in save_run_figures(run.result, tmp, dpi=FIGURE_DPI).items():
+        for name, path in save_run_figures(run.result, tmp).items():
             figures.append(figs.adopt(path, f"{spec.key}_{name}",
                                       f"{spec.title}: {name.replace('_', ' ')}"))
             if name == "heave":  # a whole run is too dense to read the waves: add the last ones

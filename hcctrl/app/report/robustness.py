@@ -12,10 +12,11 @@ from pathlib import Path
 from typing import Any
 
 from analysis.robust import robust_design
-from analysis.robust_plots import plot_robust_margins
+from analysis.robust_plots import robust_margins_plot
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
+from hcctrl.plotting import save_figure
 from sim import run_simulation
 from sim.metrics import compute_metrics
 
@@ -32,8 +33,7 @@ def _worst_run(config: Config, gains: ControllerGains) -> dict[str, Any]:
             "spool_max_fraction": m.spool_max_fraction, "end_stop_hit": m.end_stop_hit}
 
 
-def robustness_section(config: Config, figures_folder: Path,
-                       figure_dpi: int = 110) -> tuple[Section, dict[str, Any]]:
+def robustness_section(config: Config, figures_folder: Path) -> tuple[Section, dict[str, Any]]:
     """The robustness section of the design report and its summary payload.
 
     Parameters
@@ -42,15 +42,14 @@ def robustness_section(config: Config, figures_folder: Path,
         The configured system; ``[uncertainty]`` sets the ranges.
     figures_folder : Path
         Where the figure PNG is written.
-    figure_dpi : int
     """
     import matplotlib.pyplot as plt
 
     robust = robust_design(config)
     r = robust.to_json_dict()
-    fig = plot_robust_margins(robust)
+    fig = robust_margins_plot(robust)[0, 0].figure
     path = figures_folder / f"{FIGURE_NAME}.png"
-    fig.savefig(path, dpi=figure_dpi)
+    save_figure(fig, path)
     plt.close(fig)
     worst_config = config.replace(**robust.worst.values)
     runs = {name: _worst_run(worst_config, gains)

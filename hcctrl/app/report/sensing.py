@@ -27,7 +27,7 @@ from analysis.loop import (
     proportional_gain_for_margin_numeric,
     proportional_loop,
 )
-from analysis.plots import plot_loop_bode
+from analysis.plots import loop_bode_plot
 from analysis.sea_inputs import tip_heave_spectrum
 from analysis.sensing import noise_amplification
 from analysis.servo import linearize_servo, spool_tf
@@ -111,7 +111,7 @@ def sensing_section(config: Config, save_figure: SaveFigure) -> tuple[Section, d
     loops = {"instantaneous spool, $K_p$ (6.37)": proportional_loop(lin, k_637),
              f"spool {f_s:g} Hz, same $K_p$": proportional_loop(lin, k_637, spool),
              f"spool {f_s:g} Hz, $K_p$ for 6 dB": proportional_loop(lin, k_spool, spool)}
-    bode = save_figure("sensing_spool_bode", lambda: plot_loop_bode(loops, lin.omega_h_rad_s),
+    bode = save_figure("sensing_spool_bode", lambda: loop_bode_plot(loops, lin.omega_h_rad_s)[0, 0].figure,
                        f"P loop with a {f_s:g} Hz spool (ζ = "
                        f"{config.valve.spool_damping_ratio:g}) beside the instantaneous spool "
                        "of (6.33), margins marked")

@@ -18,9 +18,9 @@ from hcctrl.app.report.figures import new_figure
 from hcctrl.app.report.plan import RunRecord, RunSpec, run_spec
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.sweep.plots import (
-    plot_dynamic_amplification,
-    plot_limiting_hs,
-    plot_operability_map,
+    dynamic_amplification_plot,
+    limiting_hs_plot,
+    operability_map_figure,
 )
 from hcctrl.config import Config
 from hcctrl.dynamic_amplification import (
@@ -82,12 +82,12 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
 
     def draw_limiting() -> MplFigure:
         fig, ax = new_figure(8.5, 4.5)
-        plot_limiting_hs(limits, ax=ax)
+        limiting_hs_plot(limits, ax=ax)
         return fig
 
     def draw_daf() -> MplFigure:
         fig, ax = new_figure()
-        plot_dynamic_amplification(g, result.points, reference, "0027/ND offshore in air", ax=ax)
+        dynamic_amplification_plot(g, result.points, reference, "0027/ND offshore in air", ax=ax)
         return fig
 
     daf_rows = _daf_rows(config, records)
@@ -108,7 +108,7 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
                   "that is not operable by the criterion that failed."),
         Table(["L [m] \\ T_p [s]", *[f"{tp:g}" for tp in g.tp_s]], rows,
               "Allowable H_s [m] (– = not even the lowest H_s of the grid)"),
-        save("operability_map", lambda: plot_operability_map(g, result.points, limits),
+        save("operability_map", lambda: operability_map_figure(g, result.points, limits),
              "Operability map: one panel per cable length; operable points shaded by their "
              "highest utilisation, the others coloured by the criterion that failed; the "
              "limiting H_s of the length (solid) and of the operation (dashed)"),

@@ -5,13 +5,15 @@ The map shows each grid point as a cell of the H_s x T_p grid: an operable point
 highest utilisation (how close the worst criterion is to its limit, white at 0, dark at 1), a
 point that is not operable coloured by the criterion that failed; on each panel the limiting
 H_s of :mod:`~hcctrl.app.sweep.limits` at that length (solid) and of the whole operation
-(dashed, with more than one length). Each plotting function draws on an optional ``ax``.
+(dashed, with more than one length). Each ``*_plot`` function follows :mod:`hcctrl.plotting`
+(an optional ``ax``, or ``axes`` for the map's panels; returns what it drew on);
+:func:`operability_map_figure` lays the map out on a figure of its own, to save.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from matplotlib import colormaps
@@ -25,6 +27,7 @@ from matplotlib.patches import Patch, Rectangle
 from hcctrl.app.sweep.grid import SweepGrid
 from hcctrl.app.sweep.limits import GRID_TOP, MISSING, OperationLimit
 from hcctrl.app.sweep.results import GridPoint
+from hcctrl.plotting import axes_or_new, new_figure, panels_or_new
 from hcctrl.weather_window import LimitCurve
 from sim.judge import CRITERIA
 
@@ -40,10 +43,7 @@ LINESTYLES = ("-", "--", ":", "-.")
 MARKERS = "os^Dv<>p"
 
 
-def _figure(ax: Axes | None, width: float = 8.0, height: float = 4.5) -> Axes:
-    if ax is None:
-        ax = Figure(figsize=(width, height), layout="constrained").add_subplot()
-    return ax
+PLOT_SIZE_IN = (8.0, 4.5)  # a new figure of one plot [in]
 
 
 def _edges(values: Sequence[float]) -> np.ndarray:
@@ -55,7 +55,7 @@ def _edges(values: Sequence[float]) -> np.ndarray:
     return np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
 
 
-def plot_operability_panel(grid: SweepGrid, points: Sequence[GridPoint], limits: OperationLimit,
+def operability_panel_plot(grid: SweepGrid, points: Sequence[GridPoint], limits: OperationLimit,
                            length_m: float, ax: Axes | None = None) -> Axes:
     """One length's panel of the operability map (module docstring).
 
@@ -68,7 +68,7 @@ def plot_operability_panel(grid: SweepGrid, points: Sequence[GridPoint], limits:
         The swept length to draw.
     ax : Axes, optional
     """
-    ax = _figure(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     tp_edges, hs_edges = _edges(grid.tp_s), _edges(grid.hs_m)
     shade = Normalize(0.0, 1.0)
     annotate = len(grid.tp_s) <= MAX_ANNOTATED and len(grid.hs_m) <= MAX_ANNOTATED
@@ -104,51 +104,74 @@ def plot_operability_panel(grid: SweepGrid, points: Sequence[GridPoint], limits:
     return ax
 
 
-def plot_operability_map(grid: SweepGrid, points: Sequence[GridPoint],
-                         limits: OperationLimit, fig: Figure | None = None) -> Figure:
-    """The operability map: one panel per swept length, shared axes (module docstring).
+def operability_map_shape(grid: SweepGrid) -> tuple[int, int]:
+    """Rows and columns of the map's panels: one per swept length, :data:`PANEL_COLUMNS` wide."""
+    n = len(grid.length_m)
+    cols = min(n, PANEL_COLUMNS)
+    return math.ceil(n / cols), cols
+
+
+def operability_map_plot(grid: SweepGrid, points: Sequence[GridPoint],
+                         limits: OperationLimit, axes: Any = None) -> np.ndarray:
+    """The operability map: one panel per swept length, with the figure's legend, colour
+    scale and title (module docstring).
 
     Parameters
     ----------
     grid : SweepGrid
     points : sequence of GridPoint
     limits : OperationLimit
-    fig : Figure, optional
-        Draw into this (empty) figure; default a new one.
+    axes : array of Axes, optional
+        :func:`operability_map_shape` panels (best sharing x and y); a new figure when None.
 
     Returns
     -------
-    Figure
+    ndarray
+        The rows x columns array of Axes; the panels beyond the lengths are hidden.
     """
+    rows, cols = operability_map_shape(grid)
+    panels = panels_or_new(axes, (rows, cols), _map_size_in(rows, cols), sharex=True,
+                           sharey=True)
+    flat = panels.ravel()
     n = len(grid.length_m)
-    cols = min(n, PANEL_COLUMNS)
-    rows = math.ceil(n / cols)
-    if fig is None:
-        fig = Figure(figsize=(3.6 * cols + 2.4, 3.2 * rows + 0.9), layout="constrained")
-    axes = np.atleast_1d(fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False)).ravel()
-    for ax, length in zip(axes, grid.length_m):
-        plot_operability_panel(grid, points, limits, length, ax=ax)
+    for ax, length in zip(flat, grid.length_m):
+        operability_panel_plot(grid, points, limits, length, ax=ax)
         ax.label_outer()
-    for ax in axes[n:]:
+    for ax in flat[n:]:
         ax.set_visible(False)
+    fig = flat[0].figure
     failed = [name for name in FAILED_COLOURS if any(not p.operable and p.limiting == name
                                                      for p in points)]
     handles = [Patch(color=FAILED_COLOURS[name], label=f"not operable: {name}")
                for name in failed]
-    handles += axes[0].get_legend_handles_labels()[0]
+    handles += flat[0].get_legend_handles_labels()[0]
     labels = [h.get_label() for h in handles]
     fig.legend(handles, labels, loc="outside lower center", ncols=min(len(handles), 3),
                fontsize=7)
     scale = fig.colorbar(ScalarMappable(Normalize(0.0, 1.0), UTILISATION_MAP),
-                         ax=list(axes[:n]), location="right", shrink=0.8, pad=0.02)
+                         ax=list(flat[:n]), location="right", shrink=0.8, pad=0.02)
     scale.set_label("operable: highest utilisation", fontsize=8)
     fig.suptitle(f"Operability map ({grid.spectrum}, {len(grid.seeds)} seed(s) per point, "
                  f"gains {grid.gains}); cell numbers: highest utilisation, value / limit "
                  "(∞: unstable)", fontsize=9)
+    return panels
+
+
+def _map_size_in(rows: int, cols: int) -> tuple[float, float]:
+    return 3.6 * cols + 2.4, 3.2 * rows + 0.9
+
+
+def operability_map_figure(grid: SweepGrid, points: Sequence[GridPoint],
+                           limits: OperationLimit) -> Figure:
+    """:func:`operability_map_plot` on a figure of its own, sized to its panels, to save."""
+    rows, cols = operability_map_shape(grid)
+    fig = new_figure(*_map_size_in(rows, cols))
+    operability_map_plot(grid, points, limits,
+                         fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False))
     return fig
 
 
-def plot_limiting_hs(limits: OperationLimit, ax: Axes | None = None) -> Axes:
+def limiting_hs_plot(limits: OperationLimit, ax: Axes | None = None) -> Axes:
     """The limiting H_s against T_p per swept length and for the operation; markers coloured
     by the criterion that binds there.
 
@@ -157,7 +180,7 @@ def plot_limiting_hs(limits: OperationLimit, ax: Axes | None = None) -> Axes:
     limits : OperationLimit
     ax : Axes, optional
     """
-    ax = _figure(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     curves: list[tuple[str, LimitCurve, dict]] = [
         (f"L = {L:g} m", c, dict(color="0.45", lw=1.0, ls=LINESTYLES[k % len(LINESTYLES)]))
         for k, (L, c) in enumerate(limits.per_length.items())]
@@ -189,7 +212,7 @@ def _criterion_label(name: str) -> str:
     return f"bound by {name}"
 
 
-def plot_dynamic_amplification(grid: SweepGrid, points: Sequence[GridPoint],
+def dynamic_amplification_plot(grid: SweepGrid, points: Sequence[GridPoint],
                                reference_daf: float, reference_label: str,
                                ax: Axes | None = None) -> Axes:
     """DAF = F_max / F_static against H_s: per length the largest over the grid's T_p, every
@@ -205,7 +228,7 @@ def plot_dynamic_amplification(grid: SweepGrid, points: Sequence[GridPoint],
         Its source, for the legend.
     ax : Axes, optional
     """
-    ax = _figure(ax)
+    ax = axes_or_new(ax, PLOT_SIZE_IN)
     for k, length in enumerate(grid.length_m):
         at = [p for p in points if p.length_m == length
               and p.dynamic_amplification_factor is not None]

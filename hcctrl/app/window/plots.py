@@ -1,24 +1,28 @@
 """Figures of ``hcctrl window``: the monthly weather windows of a hindcast, and a forecast
-against its limit. Each plotting function draws on an optional ``ax``."""
+against its limit.
+
+Each ``*_plot`` function follows :mod:`hcctrl.plotting` (an optional ``ax``, or ``axes`` for
+the two monthly panels; returns what it drew on); :func:`window_figure` and
+:func:`forecast_figure` draw them on a figure of their own, to save.
+"""
 
 from __future__ import annotations
 
 from datetime import datetime, timezone
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from hcctrl.app.window import ForecastAnalysis, HindcastAnalysis
+from hcctrl.plotting import axes_or_new, new_figure, panels_or_new
 from hcctrl.weather_window import S_PER_H, WindowStatistics
 
 MONTHS = ("Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec")
-
-
-def _axes(ax: Axes | None, height: float = 3.6) -> Axes:
-    if ax is None:
-        ax = Figure(figsize=(8.0, height), layout="constrained").add_subplot()
-    return ax
+PANEL_SIZE_IN = (8.0, 3.6)  # a new figure of one monthly panel [in]
+MONTHLY_SIZE_IN = (8.0, 6.0)  # the two monthly panels [in]
+FORECAST_SIZE_IN = (8.0, 4.0)
 
 
 def _values(stats: WindowStatistics, name: str) -> np.ndarray:
@@ -26,7 +30,7 @@ def _values(stats: WindowStatistics, name: str) -> np.ndarray:
                      for m in stats.months], dtype=float)
 
 
-def plot_window_probability(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
+def window_probability_plot(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
     """Per month: the probability that a window of T_R starting at a random time is workable
     (bars) and the share of the time workable (markers); months without data are left empty.
 
@@ -35,7 +39,7 @@ def plot_window_probability(stats: WindowStatistics, ax: Axes | None = None) -> 
     stats : WindowStatistics
     ax : Axes, optional
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PANEL_SIZE_IN)
     x = np.arange(12)
     ax.bar(x, 100 * _values(stats, "window_probability"), color="tab:blue", width=0.7,
            label=f"a window of T_R = {stats.reference_period_h:.3g} h starts")
@@ -50,7 +54,7 @@ def plot_window_probability(stats: WindowStatistics, ax: Axes | None = None) -> 
     return ax
 
 
-def plot_waiting_time(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
+def waiting_time_plot(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
     """Per month: mean and 90th-percentile waiting time to the next workable window [h].
 
     Parameters
@@ -58,7 +62,7 @@ def plot_waiting_time(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
     stats : WindowStatistics
     ax : Axes, optional
     """
-    ax = _axes(ax)
+    ax = axes_or_new(ax, PANEL_SIZE_IN)
     x = np.arange(12)
     ax.bar(x - 0.18, _values(stats, "mean_wait_h"), width=0.36, color="tab:orange",
            label="mean")
@@ -71,20 +75,47 @@ def plot_waiting_time(stats: WindowStatistics, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def window_figure(analysis: HindcastAnalysis) -> Figure:
-    """The two monthly panels of a hindcast analysis, titled with what was judged."""
-    fig = Figure(figsize=(8.0, 6.0), layout="constrained")
-    top, bottom = fig.subplots(2, 1, sharex=True)
-    plot_window_probability(analysis.statistics, ax=top)
-    plot_waiting_time(analysis.statistics, ax=bottom)
+def window_statistics_plot(analysis: HindcastAnalysis, axes: Any = None) -> np.ndarray:
+    """The two monthly panels of a hindcast analysis (window probability above the waiting
+    time), titled with what was judged.
+
+    Parameters
+    ----------
+    analysis : HindcastAnalysis
+    axes : array of 2 Axes, optional
+        Top and bottom panel (best sharing x); a new figure when None.
+
+    Returns
+    -------
+    ndarray
+        The 2 x 1 array of Axes drawn on.
+    """
+    axes = panels_or_new(axes, (2, 1), MONTHLY_SIZE_IN, sharex=True)
+    window_probability_plot(analysis.statistics, ax=axes[0, 0])
+    waiting_time_plot(analysis.statistics, ax=axes[1, 0])
     s, setup = analysis.series, analysis.setup
     years = (s.end_s - float(s.time_s[0])) / (365.25 * 24 * S_PER_H)
-    fig.suptitle(f"Weather windows against {setup.limit_name} (T_R = {setup.times.t_r_h:.3g} h): "
-                 f"{s.path}, {years:.1f} years", fontsize=9)
+    axes[0, 0].figure.suptitle(
+        f"Weather windows against {setup.limit_name} (T_R = {setup.times.t_r_h:.3g} h): "
+        f"{s.path}, {years:.1f} years", fontsize=9)
+    return axes
+
+
+def window_figure(analysis: HindcastAnalysis) -> Figure:
+    """:func:`window_statistics_plot` on a figure of its own, to save."""
+    fig = new_figure(*MONTHLY_SIZE_IN)
+    window_statistics_plot(analysis, fig.subplots(2, 1, sharex=True, squeeze=False))
     return fig
 
 
-def plot_forecast(analysis: ForecastAnalysis, ax: Axes | None = None) -> Axes:
+def forecast_figure(analysis: ForecastAnalysis) -> Figure:
+    """:func:`forecast_plot` on a figure of its own, to save."""
+    fig = new_figure(*FORECAST_SIZE_IN)
+    forecast_plot(analysis, ax=fig.add_subplot())
+    return fig
+
+
+def forecast_plot(analysis: ForecastAnalysis, ax: Axes | None = None) -> Axes:
     """The whole forecast's H_s against the limit at its T_p, the window of T_R from its first
     time shaded green (GO) or red (NO-GO), the first failure marked.
 
@@ -93,7 +124,7 @@ def plot_forecast(analysis: ForecastAnalysis, ax: Axes | None = None) -> Axes:
     analysis : ForecastAnalysis
     ax : Axes, optional
     """
-    ax = _axes(ax, height=4.0)
+    ax = axes_or_new(ax, FORECAST_SIZE_IN)
     d, s = analysis.decision, analysis.series
 
     def hours(t: np.ndarray | float) -> np.ndarray:

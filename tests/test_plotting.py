@@ -1,0 +1,234 @@
+"""One plotting convention (issue 16): every public ``*_plot`` draws on the axes it is given and
+returns them, creating no figure; the one saver writes one file at the one resolution."""
+
+from __future__ import annotations
+
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from PIL import Image  # noqa: E402
+
+from hcctrl.plotting import FIGURE_DPI, new_figure, panels_or_new, save_figure  # noqa: E402
+
+
+def _drawn_on_given(plot, data, shape=None, **kwargs):
+    """``plot(*data)`` on the axes of a figure of its own: it returns those axes, and pyplot
+    holds no new figure afterwards."""
+    before = plt.get_fignums()
+    fig = new_figure(8.0, 6.0)
+    if shape is None:
+        ax = fig.add_subplot()
+        assert plot(*data, ax=ax, **kwargs) is ax
+    else:
+        given = fig.subplots(*shape, squeeze=False)
+        drawn = plot(*data, axes=given, **kwargs)
+        assert drawn.shape == shape and all(a is b for a, b in zip(drawn.flat, given.flat))
+    assert plt.get_fignums() == before
+    assert all(ax.has_data() for ax in fig.axes if ax.get_visible())
+    return fig
+
+
+# --- the saver ----------------------------------------------------------------------------------
+
+def _figure() -> Figure:
+    fig = new_figure(4.0, 3.0)
+    ax = fig.add_subplot()
+    ax.plot([0.0, 1.0, 2.0], [1.0, 0.0, 2.0], label="line")
+    ax.set_title("title")
+    ax.legend()
+    return fig
+
+
+def test_saver_writes_an_rgb_png_at_the_one_dpi(tmp_path):
+    path = tmp_path / "f.png"
+    save_figure(_figure(), path)
+    with Image.open(path) as png:
+        assert png.format == "PNG" and png.mode == "RGB"
+        assert png.size == (4 * FIGURE_DPI, 3 * FIGURE_DPI)
+        assert png.info["dpi"] == pytest.approx((FIGURE_DPI, FIGURE_DPI), abs=0.01)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]
+
+
+def test_saver_png_has_the_pixels_savefig_writes():
+    """Drawn once without savefig's layout pass: the same image (constrained layout settles in
+    the first draw)."""
+    ours, theirs = io.BytesIO(), io.BytesIO()
+    save_figure(_figure(), ours)
+    _figure().savefig(theirs, dpi=FIGURE_DPI, format="png")
+    a = np.asarray(Image.open(ours).convert("RGB"), dtype=int)
+    b = np.asarray(Image.open(theirs).convert("RGB"), dtype=int)
+    assert a.shape == b.shape
+    assert np.abs(a - b).max() <= 1
+
+
+def test_saver_leaves_a_figure_its_canvas_and_resolution(tmp_path):
+    fig = _figure()
+    canvas, dpi = fig.canvas, fig.dpi
+    save_figure(fig, tmp_path / "f.png")
+    assert fig.canvas is canvas and fig.dpi == dpi
+    agg = FigureCanvasAgg(fig)
+    save_figure(fig, tmp_path / "g.png")
+    assert fig.canvas is agg
+
+
+def test_saver_writes_other_formats_by_suffix(tmp_path):
+    save_figure(_figure(), tmp_path / "f.pdf")
+    save_figure(_figure(), tmp_path / "f.svg")
+    assert (tmp_path / "f.pdf").read_bytes().startswith(b"%PDF")
+    assert b"<svg" in (tmp_path / "f.svg").read_bytes()[:400]
+
+
+def test_panels_of_the_wrong_count_are_refused():
+    fig = new_figure(4.0, 3.0)
+    with pytest.raises(ValueError, match="3 given, this plot draws on 2 x 1"):
+        panels_or_new(fig.subplots(1, 3), (2, 1), (4.0, 3.0))
+
+
+def test_a_plot_without_axes_makes_one_pyplot_figure():
+    from hcctrl.sea_plots import tip_heave_plot
+    from hcctrl.tip_motion import TipMotion
+
+    before = len(plt.get_fignums())
+    tip = TipMotion(time_s=np.linspace(0.0, 10.0, 11), heave_m=np.zeros(11), description="")
+    ax = tip_heave_plot(tip, duration_s=10.0, samples=11)
+    try:
+        assert len(plt.get_fignums()) == before + 1 and plt.gcf() is ax.figure
+    finally:
+        plt.close(ax.figure)
+
+
+# --- the linear design (control.bode_plot / nyquist_plot) ----------------------------------------
+
+@pytest.fixture(scope="module")
+def design_report(baseline):
+    from analysis.design import design
+
+    return design(baseline)
+
+
+def test_design_plots_draw_on_the_given_axes(design_report):
+    from analysis.plots import (
+        bode_plot,
+        loop_bode_plot,
+        nyquist_plot,
+        resonance_plot,
+        root_locus_plot,
+    )
+
+    _drawn_on_given(bode_plot, (design_report,), (2, 1))
+    _drawn_on_given(nyquist_plot, (design_report,))
+    _drawn_on_given(root_locus_plot, (design_report,))
+    _drawn_on_given(resonance_plot, (design_report,))
+    _drawn_on_given(loop_bode_plot, ({"P loop": design_report.loop},
+                                     design_report.servo.omega_h_rad_s), (2, 1))
+
+
+def test_bode_plot_marks_the_6_dB_gain_margin_of_6_37(design_report):
+    """control.bode_plot's margin line on the magnitude axes reaches the P loop's magnitude at
+    its phase crossover, -GM = -6 dB for K_p of (6.37)."""
+    from analysis.plots import bode_plot
+
+    loop = design_report.loop
+    fig = new_figure(7.5, 7.0)
+    mag, _ = bode_plot(design_report, fig.subplots(2, 1, squeeze=False))[:, 0]
+    assert loop.gain_margin_dB == pytest.approx(6.02, abs=0.05)
+    assert f"Gm = {loop.gain_margin_dB:.2f} dB" in mag.get_title()
+    loop_line = next(ln for ln in mag.get_lines() if ln.get_label().startswith("P loop"))
+    w, db = loop_line.get_data()
+    assert np.interp(loop.phase_crossover_rad_s, w, db) == pytest.approx(
+        -loop.gain_margin_dB, abs=0.05)
+
+
+def test_design_figures_are_figures_of_their_own(design_report):
+    from analysis.plots import FIGURES
+
+    before = plt.get_fignums()
+    for name, draw in FIGURES.items():
+        fig = draw(design_report)
+        assert isinstance(fig, Figure) and fig.axes, name
+    assert plt.get_fignums() == before
+
+
+def test_robust_margins_plot_draws_on_the_given_axes(baseline):
+    from analysis.robust import robust_design
+    from analysis.robust_plots import robust_margins_plot
+
+    # the shorter length range of tests/test_analysis_robust.py keeps the set small
+    fast = baseline.replace(**{"uncertainty.cable_length_min_m": 100.0,
+                               "uncertainty.cable_length_max_m": 500.0})
+    _drawn_on_given(robust_margins_plot, (robust_design(fast),), (1, 2))
+
+
+def test_linearization_plot_draws_both_systems_on_control_bode_plot(design_report):
+    """fig. 6.7 on control.bode_plot: the drawn magnitudes are those of the two systems (here
+    the (6.33) servo and a copy 10 % stiffer in gain, no plant run needed)."""
+    import control as ct
+
+    from hcctrl.app.linearization_check import OMEGA_GRID_RAD_S, LinearizationCheck, linearization_plot
+
+    servo = design_report.servo_tfs.spool_to_piston
+    check = LinearizationCheck(
+        plant=ct.ss(1.1 * servo), reference=servo, omega_rad_s=OMEGA_GRID_RAD_S,
+        omega_h_linearized_rad_s=1.0, omega_h_analysis_rad_s=1.0, zeta_h_linearized=0.1,
+        zeta_h_analysis=0.1, magnitude_deviation_max_dB=20 * np.log10(1.1))
+    fig = _drawn_on_given(linearization_plot, (check,), (2, 1))
+    mag = fig.axes[0]
+    for line, system in zip(mag.get_lines()[:2], (check.plant, check.reference)):
+        w, db = line.get_data()
+        expected = 20 * np.log10(ct.frequency_response(system, w).magnitude.ravel())
+        np.testing.assert_allclose(db, expected, rtol=1e-9, atol=1e-9)
+
+
+# --- the application's figures ------------------------------------------------------------------
+
+def test_lowering_plots_draw_on_the_given_axes(baseline):
+    from hcctrl.app.lowering import lowering_run
+    from hcctrl.app.lowering_plots import (
+        stroke_plot,
+        tension_envelope_plot,
+        window_attenuation_plot,
+    )
+
+    run = lowering_run(baseline.replace(**{"lowering.end_length_m": 150.0,
+                                           "lowering.speed_m_s": 2.0,
+                                           "sim.transient_s": 20.0}), "p-only")
+    for plot in (tension_envelope_plot, window_attenuation_plot, stroke_plot):
+        _drawn_on_given(plot, (run,))
+
+
+def test_sweep_and_window_plots_draw_on_the_given_axes(baseline_sweep, baseline_hindcast,
+                                                       baseline):
+    from hcctrl.app.sweep import load_sweep
+    from hcctrl.app.sweep.plots import (
+        dynamic_amplification_plot,
+        limiting_hs_plot,
+        operability_map_plot,
+        operability_map_shape,
+        operability_panel_plot,
+    )
+    from hcctrl.app.window import hindcast_analysis, window_setup
+    from hcctrl.app.window.plots import (
+        waiting_time_plot,
+        window_probability_plot,
+        window_statistics_plot,
+    )
+
+    sweep = load_sweep(str(baseline_sweep))
+    g = sweep.grid
+    _drawn_on_given(operability_map_plot, (g, sweep.points, sweep.limits),
+                    operability_map_shape(g))
+    _drawn_on_given(operability_panel_plot, (g, sweep.points, sweep.limits, g.length_m[0]))
+    _drawn_on_given(limiting_hs_plot, (sweep.limits,))
+    _drawn_on_given(dynamic_amplification_plot, (g, sweep.points, 1.3, "reference"))
+    analysis = hindcast_analysis(window_setup(str(baseline_sweep), sweep, baseline),
+                                 str(baseline_hindcast))
+    _drawn_on_given(window_probability_plot, (analysis.statistics,))
+    _drawn_on_given(waiting_time_plot, (analysis.statistics,))
+    _drawn_on_given(window_statistics_plot, (analysis,), (2, 1))
