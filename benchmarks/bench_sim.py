@@ -29,25 +29,29 @@ from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
 from analysis import proportional_gain_6db
 from hcctrl.vessel import crane_tip_motion
+from sim.equilibrium import static_equilibrium
 from sim.excitation import apply_ramp
-from sim.parameters import plant_parameters
-from sim.plant import N_AUX, evaluate
-from sim.run import initial_state
+from sim.layout import SIGNALS, STATES, initial_state, plant_parameters, tension_gains
+from sim.plant import evaluate
 cfg = load_config(None)
 gains = ControllerGains(kp=proportional_gain_6db(cfg))
-p = plant_parameters(cfg, gains).as_array()
+eq = static_equilibrium(cfg, gains)
+p = plant_parameters(cfg, gains, eq)
+tension = tension_gains(gains, None)
 tip = crane_tip_motion(cfg)
 w, a, ph = tip.omega_rad_s, tip.amplitude_m, tip.phase_rad
+state, rates, signals = STATES.zeros(), STATES.zeros(), SIGNALS.zeros()
 calls = [0]
 def fun(t, x):
     calls[0] += 1
     arg = w * t + ph  # the wave sum vectorised with numpy
     c, s = np.cos(arg), np.sin(arg)
-    z, v, acc = apply_ramp(t, cfg.sim.ramp_s, a @ c, -(a * w) @ s, -(a * w * w) @ c)
-    dx = np.empty(x.size)
-    evaluate(t, x, p, z, v, acc, (z, v, acc), (0.0, 0.0, 0.0), dx, np.empty(N_AUX))
-    return dx
-x0 = initial_state(cfg, gains)
+    z, v, acc = apply_ramp(t, cfg.sim.ramp_s, (a @ c, -(a * w) @ s, -(a * w * w) @ c))
+    STATES.floats(state)[:] = x
+    evaluate(t, state[0], p, tension, (z, v, acc), (z, v, acc), (0.0, 0.0, 0.0), rates[0],
+             signals[0])
+    return STATES.floats(rates).copy()
+x0 = STATES.floats(initial_state(cfg, eq)).copy()
 t_end = float(sys.argv[1])
 start = time.perf_counter()
 sol = solve_ivp(fun, (0.0, t_end), x0, method="RK45")

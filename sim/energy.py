@@ -1,14 +1,15 @@
 """Energy audit of a run: the bond-graph power bookkeeping (thesis chapter 5).
 
-Every power flow of the plant is integrated as a state (:data:`sim.plant.ENERGY_FLOWS`):
-supplied - ``pump`` (p_s q_pump), ``vessel_work`` (forces on the moving cylinder base and the
-vessel-fixed cable sheaves times the tip velocity), ``winch_work`` (payout against the tension
-plus the explicit time variation of the stored energies as L grows: K_c = EA/L, lumped cable
-mass), ``oil_compressibility_model`` (below); dissipated or leaving - servo-valve throttling,
-balance valve, the fallback bypass valve (after a supply-monitor trip), leakage, viscous and
-Coulomb friction, end-stop contact damping, drag, relief valve, the loss-of-supply drain and
-the power carried back to a pressurised tank. The stored energies (:func:`sim.plant.
-stored_energy`) are evaluated at the start and the end. The closure residual
+Every power flow of the plant is integrated as a state (:data:`sim.layout.ENERGY_FLOWS`, the
+states ``energy_<flow>``): supplied - ``pump`` (p_s q_pump), ``vessel_work`` (forces on the
+moving cylinder base and the vessel-fixed cable sheaves times the tip velocity),
+``winch_work`` (payout against the tension plus the explicit time variation of the stored
+energies as L grows: K_c = EA/L, lumped cable mass), ``oil_compressibility_model`` (below);
+dissipated or leaving - servo-valve throttling, balance valve, the fallback bypass valve
+(after a supply-monitor trip), leakage, viscous and Coulomb friction, end-stop contact
+damping, drag, relief valve, the loss-of-supply drain and the power carried back to a
+pressurised tank. The stored energies (:func:`sim.plant.stored_energy`,
+:data:`sim.layout.STORED_ENERGIES`) are evaluated at the start and the end. The closure residual
 
     residual = dE_stored - (supplied - dissipated)
 
@@ -29,7 +30,8 @@ from typing import Mapping
 
 import numpy as np
 
-from sim.plant import ENERGY_FLOWS, N_SUPPLIED, STORED_ENERGIES, X_E0, stored_energy
+from sim.layout import ENERGY_FLOWS, N_SUPPLIED, STORED_ENERGIES
+from sim.plant import stored_energy
 
 SCALE_FLOOR_J = 1.0  # a run at rest moves no energy: its residual is judged against 1 J
 
@@ -41,7 +43,7 @@ class EnergyAudit:
     Attributes
     ----------
     flows : Mapping[str, float]
-        Integrated power flows, positive = supplied (first three) or dissipated (the rest).
+        Integrated power flows, positive = supplied (first four) or dissipated (the rest).
     stored_change : Mapping[str, float]
         Final minus initial stored energies.
     residual_J : float
@@ -60,10 +62,13 @@ class EnergyAudit:
 
 def stored_energies(t: float, x: np.ndarray, params: np.ndarray, z_tip: float,
                     v_tip: float) -> np.ndarray:
-    """Stored energies at one instant [J], in :data:`sim.plant.STORED_ENERGIES` order."""
-    out = np.zeros(len(STORED_ENERGIES))
-    stored_energy(t, np.asarray(x, dtype=float), params, z_tip, v_tip, out)
-    return out
+    """Stored energies at one instant [J], in :data:`sim.layout.STORED_ENERGIES` order.
+
+    ``x`` and ``params`` are one state and one parameter record (shape (1,)).
+    """
+    out = np.zeros(1, STORED_ENERGIES.dtype)
+    stored_energy(t, np.asarray(x)[0], np.asarray(params)[0], z_tip, v_tip, out[0])
+    return STORED_ENERGIES.floats(out).copy()
 
 
 def energy_audit(params: np.ndarray, t0: float, x0: np.ndarray, tip0: tuple[float, float],
@@ -73,20 +78,20 @@ def energy_audit(params: np.ndarray, t0: float, x0: np.ndarray, tip0: tuple[floa
     Parameters
     ----------
     params : ndarray
-        Plant parameter array.
+        One plant parameter record (shape (1,)).
     t0, t1 : float
         Start and end time [s].
     x0, x1 : ndarray
-        States at t0 and t1 (energy integrators included).
+        State records (shape (1,)) at t0 and t1, energy integrators included.
     tip0, tip1 : (float, float)
         Crane-tip heave [m] and velocity [m/s] at t0 and t1.
     """
-    integrated = np.asarray(x1[X_E0:X_E0 + len(ENERGY_FLOWS)]) - np.asarray(
-        x0[X_E0:X_E0 + len(ENERGY_FLOWS)])
+    integrated = np.array([float(np.asarray(x1)[f"energy_{flow}"][0])
+                           - float(np.asarray(x0)[f"energy_{flow}"][0]) for flow in ENERGY_FLOWS])
     flows = {name: float(v) for name, v in zip(ENERGY_FLOWS, integrated)}
     e0 = stored_energies(t0, x0, params, *tip0)
     e1 = stored_energies(t1, x1, params, *tip1)
-    stored = {name: float(v) for name, v in zip(STORED_ENERGIES, e1 - e0)}
+    stored = {name: float(v) for name, v in zip(STORED_ENERGIES.names, e1 - e0)}
     supplied = float(np.sum(integrated[:N_SUPPLIED]))
     dissipated = float(np.sum(integrated[N_SUPPLIED:]))
     residual = float(np.sum(e1 - e0)) - (supplied - dissipated)

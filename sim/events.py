@@ -1,30 +1,43 @@
-"""Events a run reports: every kind, its integer code in the compiled loop, and its text.
+"""Events a run reports: every kind, its code in the compiled loop, its text, and the
+detector that finds the plant's events.
 
-Adding an event kind is a change here (the kind, its code and its description) plus the line
-of :mod:`sim.integrate` (plant events), :mod:`sim.run` (the run ends early) or
-:mod:`sim.metrics` (judged after the run) that detects it. The plant's codes are plain
-module-level integers so that the numba-compiled loop reads them as constants.
+Adding an event kind is a change here (the kind, its code and its description, and for a plant
+event its line in :func:`detect`), or in :mod:`sim.run` (the run ends early) or
+:mod:`sim.metrics` (judged after the run) for the others. The compiled detector reads the
+plant's state and signals by name (:mod:`sim.layout`) and keeps its memory of the conditions
+in a record of :data:`DETECTOR_FLAGS`; the codes are an ``IntEnum`` (one compiled type for
+all kinds).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import IntEnum
 from typing import Callable
 
-from hcctrl.units import PA_PER_BAR
+import numpy as np
+from numba import njit
 
-# Plant events, detected inside the integrator loop (code = index into PLANT_EVENT_KINDS).
-EV_SLACK = 0
-EV_RETENSION = 1
-EV_END_STOP = 2
-EV_CAVITATION = 3
-EV_SPOOL_SATURATION = 4
-EV_SUPPLY_LOSS = 5
-EV_BALANCE_VALVE = 6
-EV_RELIEF_VALVE = 7
-EV_NON_FINITE = 8
-EV_UNSTABLE = 9
-EV_FALLBACK_PASSIVE = 10
+from hcctrl.units import PA_PER_BAR
+from sim.records import Layout, count, real, switch, table
+
+
+class PlantEvent(IntEnum):
+    """Plant events, detected inside the integrator loop (value = index into
+    :data:`PLANT_EVENT_KINDS`)."""
+
+    SLACK = 0
+    RETENSION = 1
+    END_STOP = 2
+    CAVITATION = 3
+    SPOOL_SATURATION = 4
+    SUPPLY_LOSS = 5
+    BALANCE_VALVE = 6
+    RELIEF_VALVE = 7
+    NON_FINITE = 8
+    UNSTABLE = 9
+    FALLBACK_PASSIVE = 10
+
 
 _CHAMBERS = {1.0: "active chamber 1 (piston side)", 2.0: "active chamber 2 (rod side)"}
 
@@ -48,6 +61,8 @@ _PLANT_DESCRIPTIONS: dict[str, Callable[[float, float], str]] = {
                                          "to tank, passive compensation"),
 }
 PLANT_EVENT_KINDS: tuple[str, ...] = tuple(_PLANT_DESCRIPTIONS)
+if PLANT_EVENT_KINDS != tuple(code.name.lower() for code in PlantEvent):
+    raise ImportError("sim.events: PlantEvent codes and their descriptions disagree")
 
 # Events of the run composition (sim.run): the run ends early, by a closed-form rule.
 CABLE_MIN_LENGTH = "cable_min_length"  # hauled in to the shortest cable allowed
@@ -91,7 +106,7 @@ def plant_event(time_s: float, code: int, value: float, static_cable_force_N: fl
     time_s : float
         Time of the event [s].
     code : int
-        ``EV_*`` code.
+        :class:`PlantEvent` code.
     value : float
         The value the loop recorded with it (force [N], position [m], pressure [Pa], ...).
     static_cable_force_N : float
@@ -107,3 +122,155 @@ def suppressed_events(time_s: float, code: int, count: int) -> Event:
     kind = PLANT_EVENT_KINDS[code]
     return Event(time_s=time_s, kind=kind,
                  detail=f"{count} further '{kind}' events not listed (rate limit)")
+
+
+# --- the compiled detector -------------------------------------------------------------------
+
+EVENT_CAPACITY = 10000  # events recorded per run (further ones are counted as suppressed)
+
+# what the detector remembers between steps: the conditions it reports on their transitions
+DETECTOR_FLAGS = Layout("detector flag", (
+    switch("slack", "the cable is slack"),
+    switch("retension_pending", "tracking the snap-load peak after a re-tensioning"),
+    real("retension_peak_N", "highest cable force since the re-tensioning"),
+    real("retension_time_s", "when the peak occurred"),
+    switch("end_stop", "the piston is beyond a stroke limit"),
+    real("cavitation_chamber", "chamber held at 0 Pa (1 or 2; 0 = none)"),
+    switch("spool_saturated", "spool or command at its limit"),
+    switch("supply_lost", "the loss of supply has been reported"),
+    switch("balance_valve", "the balance valve holds the load"),
+    switch("relief_valve", "the relief valve is open"),
+    switch("unstable", "cable force above the unstable limit"),
+    switch("fallback", "the fallback to passive compensation has been reported"),
+))
+
+
+EVENT_LOG = Layout("event log field", (
+    count("count", "events recorded"),
+    table("time_s", "when each event happened [s]", "f8", EVENT_CAPACITY),
+    table("code", "its PlantEvent code", "i8", EVENT_CAPACITY),
+    table("value", "the number its description quotes", "f8", EVENT_CAPACITY),
+    table("suppressed", "per kind: events not recorded (rate limit or capacity)", "i8",
+          len(PLANT_EVENT_KINDS)),
+    table("last_s", "per kind: when the last one was recorded [s]", "f8", len(PLANT_EVENT_KINDS)),
+))
+
+
+def event_log() -> np.ndarray:
+    """An empty log for one run: one :data:`EVENT_LOG` record (shape (1,))."""
+    log = EVENT_LOG.zeros()
+    log["last_s"] = -np.inf
+    return log
+
+
+def recorded(log: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(times, codes, values) of the recorded events (copies)."""
+    n = int(log["count"][0])
+    return log["time_s"][0, :n].copy(), log["code"][0, :n].copy(), log["value"][0, :n].copy()
+
+
+def append(log: np.ndarray, t: float, code: PlantEvent, value: float = 0.0) -> None:
+    """Record an event from Python, without the rate limit (replacing the last event when
+    the log is full)."""
+    n = min(int(log["count"][0]), EVENT_CAPACITY - 1)
+    log["time_s"][0, n], log["code"][0, n], log["value"][0, n] = t, code, value
+    log["count"] = n + 1
+
+
+@njit(cache=True, inline="always")
+def emit(log: np.record, t: float, code: PlantEvent, value: float, interval_s: float) -> None:
+    """Record an event unless rate-limited (``interval_s`` since the last of its kind) or the
+    log is full; a dropped event is counted in ``log.suppressed``. Inlined where it is used:
+    its ``PlantEvent`` argument never reaches a cached signature (whose pickle would name
+    the class)."""
+    n = log.count
+    if n >= log.time_s.size or t - log.last_s[code] < interval_s:
+        log.suppressed[code] += 1
+        return
+    log.last_s[code] = t
+    log.time_s[n] = t
+    log.code[n] = code.value
+    log.value[n] = value
+    log.count = n + 1
+
+
+@njit(cache=True)
+def detect(t: float, x: np.record, sig: np.record, p: np.record, flags: np.record,
+           log: np.record) -> None:
+    """Event detection on condition transitions at time ``t``."""
+    interval = p.event_interval_s
+    f_c = sig.cable_force_N
+    slack = f_c <= 0.0
+    if flags.retension_pending:  # tracking the snap-load peak after a re-tensioning
+        if f_c >= flags.retension_peak_N and not slack:
+            flags.retension_peak_N = f_c
+        else:
+            emit(log, flags.retension_time_s, PlantEvent.RETENSION, flags.retension_peak_N,
+                 interval)
+            flags.retension_pending = False
+    if slack and not flags.slack:
+        emit(log, t, PlantEvent.SLACK, 0.0, interval)
+    elif not slack and flags.slack:
+        flags.retension_pending = True
+        flags.retension_peak_N = f_c
+        flags.retension_time_s = t
+    flags.slack = slack
+
+    stop = sig.end_stop_contact > 0.0
+    if stop and not flags.end_stop:
+        emit(log, t, PlantEvent.END_STOP, x.x_p, interval)
+    flags.end_stop = stop
+
+    if p.active_enabled:
+        fallback = x.bypass_opening > 0.0
+        if fallback and not flags.fallback:
+            emit(log, t, PlantEvent.FALLBACK_PASSIVE, x.p_s, interval)
+            flags.fallback = True
+        # once the fallback bypass is open, its make-up holds a chamber at tank pressure
+        # (refilled from tank, not cavitating)
+        chamber = 0.0
+        if not fallback and x.p_a1 <= 0.0:
+            chamber = 1.0
+        elif not fallback and x.p_a2 <= 0.0:
+            chamber = 2.0
+        if chamber > 0.0 and flags.cavitation_chamber == 0.0:
+            emit(log, t, PlantEvent.CAVITATION, chamber, interval)
+        flags.cavitation_chamber = chamber
+
+        saturated = sig.spool_saturated > 0.0
+        if saturated and not flags.spool_saturated:
+            emit(log, t, PlantEvent.SPOOL_SATURATION, sig.spool_position_m, interval)
+        flags.spool_saturated = saturated
+
+        if t >= p.loss_time_s and not flags.supply_lost:
+            emit(log, t, PlantEvent.SUPPLY_LOSS, x.p_s, interval)
+            flags.supply_lost = True
+
+        hold = sig.balance_valve_holding > 0.0
+        if hold and not flags.balance_valve:
+            emit(log, t, PlantEvent.BALANCE_VALVE, x.p_a1, interval)
+        flags.balance_valve = hold
+
+        relief = sig.relief_flow_m3_s > 0.0
+        if relief and not flags.relief_valve:
+            emit(log, t, PlantEvent.RELIEF_VALVE, x.p_s, interval)
+        flags.relief_valve = relief
+
+    unstable = f_c > p.unstable_force_N
+    if unstable and not flags.unstable:
+        emit(log, t, PlantEvent.UNSTABLE, f_c, interval)
+    flags.unstable = unstable
+
+
+@njit(cache=True)
+def detect_at(t: float, x: np.ndarray, sig: np.ndarray, p: np.ndarray, flags: np.ndarray,
+              log: np.ndarray) -> None:
+    """:func:`detect` called from Python, each record as an array of one (the dispatcher
+    types those from a cached key; a record scalar costs microseconds per argument)."""
+    detect(t, x[0], sig[0], p[0], flags[0], log[0])
+
+
+@njit(cache=True)
+def non_finite(log: np.record, t: float, p: np.record) -> None:
+    """Record that the state became NaN or infinite at ``t`` (the run stops)."""
+    emit(log, t, PlantEvent.NON_FINITE, 0.0, p.event_interval_s)

@@ -20,18 +20,19 @@ from numba import njit
 
 from hcctrl.tip_motion import TipMotion
 
-KIND_HARMONIC = 0
-KIND_SAMPLED = 1
+Kinematics = tuple[float, float, float]  # (z [m], z' [m/s], z'' [m/s^2])
+RESYNC_STEPS = 4096  # phasor recurrence re-anchored to exact cos/sin this often
+
 
 
 @dataclass(frozen=True, eq=False)
 class Excitation:
-    """Arrays describing the tip motion to the compiled code.
+    """Arrays describing the tip motion to the compiled code (:meth:`compiled`).
 
     Attributes
     ----------
-    kind : int
-        KIND_HARMONIC or KIND_SAMPLED.
+    harmonic : bool
+        A sum of harmonic components (else a sampled record and its spline).
     omega_rad_s, amplitude_m, phase_rad : ndarray
         Components (empty for sampled).
     breaks_s : ndarray
@@ -42,7 +43,7 @@ class Excitation:
         Ramp-in duration [s].
     """
 
-    kind: int
+    harmonic: bool
     omega_rad_s: np.ndarray
     amplitude_m: np.ndarray
     phase_rad: np.ndarray
@@ -50,15 +51,22 @@ class Excitation:
     coefficients: np.ndarray
     ramp_s: float
 
+    def compiled(self) -> tuple:
+        """The fields in order as a plain tuple, the form compiled functions take: its numba
+        type names no Python class, so numba's cache index of a function stays loadable
+        whatever becomes of this class."""
+        return (self.harmonic, self.omega_rad_s, self.amplitude_m, self.phase_rad,
+                self.breaks_s, self.coefficients, self.ramp_s)
+
 
 def excitation(tip: TipMotion, ramp_s: float) -> Excitation:
     """Compile-ready form of ``tip`` with a ramp-in of ``ramp_s`` seconds."""
     empty = np.zeros(0)
     if tip.is_sampled:
         spline = tip._spline  # noqa: SLF001 - the TipMotion's own interpolant, reused as is
-        return Excitation(KIND_SAMPLED, empty, empty, empty, np.ascontiguousarray(spline.x),
+        return Excitation(False, empty, empty, empty, np.ascontiguousarray(spline.x),
                           np.ascontiguousarray(spline.c), float(ramp_s))
-    return Excitation(KIND_HARMONIC, np.ascontiguousarray(tip.omega_rad_s, dtype=float),
+    return Excitation(True, np.ascontiguousarray(tip.omega_rad_s, dtype=float),
                       np.ascontiguousarray(tip.amplitude_m, dtype=float),
                       np.ascontiguousarray(tip.phase_rad, dtype=float), empty,
                       np.zeros((4, 0)), float(ramp_s))
@@ -79,8 +87,9 @@ def ramp(t: float, ramp_s: float) -> tuple[float, float, float]:
 
 
 @njit(cache=True)
-def apply_ramp(t: float, ramp_s: float, z: float, v: float, a: float) -> tuple[float, float, float]:
+def apply_ramp(t: float, ramp_s: float, motion: Kinematics) -> Kinematics:
     """Ramped kinematics of r(t) z(t): (r z, r v + r' z, r a + 2 r' v + r'' z)."""
+    z, v, a = motion
     r, dr, ddr = ramp(t, ramp_s)
     return r * z, r * v + dr * z, r * a + 2.0 * dr * v + ddr * z
 
@@ -150,9 +159,14 @@ def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, f
     elif t >= breaks[n]:
         i = n - 1
         t = breaks[n]
-    else:
-        i = int(np.searchsorted(breaks, t, side="right")) - 1
-        i = min(max(i, 0), n - 1)
+    else:  # bisection: breaks[i] <= t < breaks[i + 1]
+        i, upper = 0, n
+        while upper - i > 1:
+            middle = (i + upper) // 2
+            if breaks[middle] <= t:
+                i = middle
+            else:
+                upper = middle
     d = t - breaks[i]
     c0, c1, c2, c3 = coef[0, i], coef[1, i], coef[2, i], coef[3, i]
     z = ((c0 * d + c1) * d + c2) * d + c3
@@ -162,22 +176,53 @@ def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, f
 
 
 @njit(cache=True)
-def tip_at(t: float, kind: int, omega: np.ndarray, amp: np.ndarray, phase: np.ndarray,
-           breaks: np.ndarray, coef: np.ndarray, ramp_s: float) -> tuple[float, float, float]:
-    """Ramped crane-tip heave [m], velocity [m/s] and acceleration [m/s^2] at ``t``."""
-    if kind == KIND_HARMONIC:
-        z, v, a = harmonic_at(t, omega, amp, phase)
+def tip_at(t: float, source: tuple) -> Kinematics:
+    """Ramped crane-tip heave [m], velocity [m/s] and acceleration [m/s^2] at ``t`` of the
+    tip motion ``source`` (:meth:`Excitation.compiled`)."""
+    harmonic, omega, amp, phase, breaks, coef, ramp_s = source
+    if harmonic:
+        motion = harmonic_at(t, omega, amp, phase)
     else:
-        z, v, a = sampled_at(t, breaks, coef)
-    return apply_ramp(t, ramp_s, z, v, a)
+        motion = sampled_at(t, breaks, coef)
+    return apply_ramp(t, ramp_s, motion)
 
 
 @njit(cache=True)
-def hermite_midpoint(h: float, z0: float, v0: float, a0: float, z1: float, v1: float,
-                     a1: float) -> tuple[float, float, float]:
+def hermite_midpoint(h: float, start: Kinematics, end: Kinematics) -> Kinematics:
     """z, z', z'' at the midpoint of a step of length ``h`` from the quintic Hermite
     interpolant of (z, z', z'') at both ends; error O(h^6 z^(6)), O(h^4 z^(6)) for z''."""
+    z0, v0, a0 = start
+    z1, v1, a1 = end
     z = 0.5 * (z0 + z1) + 5.0 / 32.0 * h * (v0 - v1) + h * h / 64.0 * (a0 + a1)
     v = 15.0 / (8.0 * h) * (z1 - z0) - 7.0 / 16.0 * (v0 + v1) + h / 32.0 * (a1 - a0)
     a = 1.5 / h * (v1 - v0) - 0.25 * (a0 + a1)
     return z, v, a
+
+
+@njit(cache=True)
+def resync_due(step: int) -> bool:
+    """Whether step number ``step`` takes exact phasors (:func:`resync_phasors`) instead of a
+    rotation: every :data:`RESYNC_STEPS` steps, so that the recurrence's rounding does not
+    accumulate."""
+    return step % RESYNC_STEPS == 0
+
+
+@njit(cache=True)
+def rotate_phasors(cos_phase: np.ndarray, sin_phase: np.ndarray, cos_step: np.ndarray,
+                   sin_step: np.ndarray) -> None:
+    """Advance the components' phasors (cos, sin of w_n t + phi_n, in place) by one step:
+    a rotation by (``cos_step``, ``sin_step``) = (cos, sin) of w_n dt."""
+    for j in range(cos_phase.size):
+        c = cos_phase[j] * cos_step[j] - sin_phase[j] * sin_step[j]
+        sin_phase[j] = sin_phase[j] * cos_step[j] + cos_phase[j] * sin_step[j]
+        cos_phase[j] = c
+
+
+@njit(cache=True)
+def resync_phasors(t: float, cos_phase: np.ndarray, sin_phase: np.ndarray, omega: np.ndarray,
+                   phase: np.ndarray) -> None:
+    """The components' phasors at ``t`` from the exact cos and sin (in place)."""
+    for j in range(cos_phase.size):
+        arg = omega[j] * t + phase[j]
+        cos_phase[j] = math.cos(arg)
+        sin_phase[j] = math.sin(arg)

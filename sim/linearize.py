@@ -14,7 +14,6 @@ damped cable-load mode at omega_c to the response (drag vanishes at rest).
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import control as ct
@@ -22,16 +21,25 @@ import numpy as np
 
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
-from sim.integrate import state_scales
-from sim.parameters import plant_parameters, static_equilibrium
-from sim.plant import N_AUX, N_STATE, X_TENSION, X_XP, evaluate
-from sim.run import initial_state
+from sim.equilibrium import static_equilibrium
+from sim.layout import (
+    SIGNALS,
+    STATES,
+    initial_state,
+    plant_parameters,
+    replaced,
+    state_scales,
+    tension_gains,
+)
+from sim.plant import evaluate
 
+# the physical states (sim.layout.STATES); the controller's, the sensor's and the energy
+# integrators are left out
 STATE_NAMES: tuple[str, ...] = ("x_p", "v_p", "z_lo", "v_lo", "p_a1", "p_a2", "p_p1", "p_p2",
                                 "p_s")
 INPUT_NAMES: tuple[str, ...] = ("x_v", "F_L")
 OUTPUT_NAMES: tuple[str, ...] = ("x_p",)
-_N = len(STATE_NAMES)  # the physical states; tension integral and energy integrators excluded
+_INDEX = np.array([STATES.index(name) for name in STATE_NAMES])
 
 
 @dataclass(frozen=True)
@@ -87,35 +95,39 @@ def linearize_plant(config: Config, *, with_load: bool = False,
     """
     gains = ControllerGains(kp=1.0)  # only to locate the equilibrium's spool opening
     eq = static_equilibrium(config, gains)
-    base = plant_parameters(config, gains)
+    base = plant_parameters(config, gains, eq)
     # x_v is the input: the spool's own dynamics (if configured) are outside this model
-    plant = dataclasses.replace(base, kp=0.0, coulomb_N=0.0, spool_offset_m=eq.spool_m,
-                                cable_held=0.0 if with_load else 1.0, spool_omega_rad_s=0.0)
-    x0 = initial_state(config, gains)
-    x0[X_TENSION] = 0.0
+    plant = replaced(base, kp=0.0, coulomb_N=0.0, spool_offset_m=eq.spool_m,
+                     cable_held=not with_load, spool_omega_rad_s=0.0)
+    x0 = initial_state(config, eq)
+    tension = tension_gains(gains, None)
+    rest = (0.0, 0.0, 0.0)
+    n = len(STATE_NAMES)
+    dx = STATES.zeros()
+    signals = SIGNALS.zeros()
 
-    def f(x: np.ndarray, spool: float, force: float) -> np.ndarray:
-        p = dataclasses.replace(plant, spool_offset_m=eq.spool_m + spool,
-                                sheave_force_N=-force).as_array()
-        dx = np.empty(N_STATE)
-        aux = np.empty(N_AUX)
-        evaluate(0.0, x, p, 0.0, 0.0, 0.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), dx, aux)
-        return dx[:_N]
+    def f(states: np.ndarray, spool: float, force: float) -> np.ndarray:
+        x = x0.copy()
+        STATES.floats(x)[_INDEX] = states
+        p = replaced(plant, spool_offset_m=eq.spool_m + spool, sheave_force_N=-force)
+        evaluate(0.0, x[0], p[0], tension[0], rest, rest, rest, dx[0], signals[0])
+        return STATES.floats(dx)[_INDEX]
 
-    scales = state_scales(plant.as_array())[:_N]
-    a = np.zeros((_N, _N))
-    for j in range(_N):
+    scales = state_scales(plant)[_INDEX]
+    start = STATES.floats(x0)[_INDEX]
+    a = np.zeros((n, n))
+    for j in range(n):
         h = relative_step * scales[j]
-        xp, xm = x0.copy(), x0.copy()
+        xp, xm = start.copy(), start.copy()
         xp[j] += h
         xm[j] -= h
         a[:, j] = (f(xp, 0.0, 0.0) - f(xm, 0.0, 0.0)) / (2.0 * h)
     h_xv = relative_step * config.valve.spool_max_m
-    h_f = relative_step * max(base.static_cable_force_N, 1.0)
-    b = np.column_stack([(f(x0, h_xv, 0.0) - f(x0, -h_xv, 0.0)) / (2.0 * h_xv),
-                         (f(x0, 0.0, h_f) - f(x0, 0.0, -h_f)) / (2.0 * h_f)])
-    c = np.zeros((1, _N))
-    c[0, X_XP] = 1.0
+    h_f = relative_step * max(float(base[0]["static_cable_force_N"]), 1.0)
+    b = np.column_stack([(f(start, h_xv, 0.0) - f(start, -h_xv, 0.0)) / (2.0 * h_xv),
+                         (f(start, 0.0, h_f) - f(start, 0.0, -h_f)) / (2.0 * h_f)])
+    c = np.zeros((1, n))
+    c[0, STATE_NAMES.index("x_p")] = 1.0
     d = np.zeros((1, 2))
     eig = np.linalg.eigvals(a)
     oscillatory = eig[np.abs(eig.imag) > 1e-9]

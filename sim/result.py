@@ -1,7 +1,8 @@
 """The outcome of one nonlinear verification run: time series, events and the energy audit.
 
 ``SimulationResult`` is the data object every downstream consumer (metrics, spectra, plots,
-CSV output, the ``hcctrl simulate`` command) reads; see ``/work/notes/sim_contract.md``.
+CSV output, the ``hcctrl simulate`` command) reads. Its channels are declared in
+:data:`sim.layout.CHANNELS`.
 """
 
 from __future__ import annotations
@@ -14,15 +15,10 @@ import numpy as np
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 from sim.events import Event
+from sim.layout import CHANNELS
 
-# The channels every result carries, in CSV order (SI units, names say the unit).
-CHANNELS: tuple[str, ...] = (
-    "tip_heave_m", "tip_velocity_m_s", "piston_position_m", "piston_velocity_m_s",
-    "piston_reference_m", "load_position_m", "load_velocity_m_s", "winch_payout_m",
-    "cable_length_m", "cable_force_N", "spool_position_m", "p_a1_Pa", "p_a2_Pa", "p_p1_Pa",
-    "p_p2_Pa", "gas_volume_m3", "supply_pressure_Pa", "swashplate_fraction",
-    "cable_force_set_point_N",
-)
+__all__ = ["CHANNELS", "SimulationResult"]
+
 
 @dataclass(frozen=True, eq=False)
 class SimulationResult:
@@ -34,7 +30,7 @@ class SimulationResult:
         Output grid at ``sim.output_rate_hz`` from 0 to the last sample at or before
         ``sim.duration_s`` [s] (shorter when the run stopped early, ``completed = False``).
     series : Mapping[str, ndarray]
-        The channels of :data:`CHANNELS`, each as long as ``time_s``, SI units. Channels of an
+        The channels of :data:`sim.layout.CHANNELS`, each as long as ``time_s``, SI units. Channels of an
         absent component (passive or active disabled) are constant and finite.
     events : tuple of Event
         Rate-limited event log, in time order.

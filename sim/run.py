@@ -22,14 +22,20 @@ from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.errors import ConfigError
 from hcctrl.tip_motion import TipMotion
 from sim.components.mechanics import winch_payout
+from sim.components.sensor import measurement_noise
 from sim.energy import energy_audit
+from sim.equilibrium import static_equilibrium
 from sim.events import CABLE_MIN_LENGTH, Event, plant_event, suppressed_events
-from sim.excitation import excitation, tip_at
+from sim.excitation import Excitation, excitation, tip_at
 from sim.integrate import RawRun, integrate_fixed, integrate_reference, output_grid
-from sim.measurement import measurement_noise
-from sim.parameters import controller_static_force, plant_parameters, static_equilibrium
-from sim.plant import N_STATE, X_FORCE_REFERENCE, X_PA1, X_PA2, X_PP1, X_PP2, X_PS, X_SPOOL, X_XP
-from sim.result import CHANNELS, SimulationResult
+from sim.layout import (
+    CHANNELS,
+    STATES,
+    initial_state,
+    plant_parameters,
+    tension_gains,
+)
+from sim.result import SimulationResult
 
 MAX_STEPS = 100_000_000  # fixed RK4 steps of one run: minutes of compute at 2e5-1e6 steps/s
 MAX_SERIES_BYTES = 4 * 2 ** 30  # stored time series of one run [bytes]
@@ -40,13 +46,13 @@ def series_bytes(config: Config, integrator: str | None = None) -> int:
 
     Per output sample: the integrator's output row and the packaged channel copies (2 x
     ``len(CHANNELS)`` floats) and the time; the reference path also keeps solve_ivp's states
-    and their contiguous copy (2 x ``N_STATE``).
+    and their contiguous copy (2 x ``len(STATES)``).
     """
     sim = config.sim
     n_out, _, _ = output_grid(sim.duration_s, sim.output_rate_hz, sim.dt_s)
     floats = 2 * len(CHANNELS) + 1
     if (integrator or sim.integrator) == "reference":
-        floats += 2 * N_STATE
+        floats += 2 * len(STATES)
     return (n_out + 1) * floats * 8
 
 
@@ -90,20 +96,6 @@ def time_to_min_length(config: Config) -> float:
     speed = abs(w.speed_m_s)
     return float(brentq(lambda t: abs(winch_payout(t, w.speed_m_s, math.inf, w.ramp_s)[0]) - distance,
                         0.0, distance / speed + w.ramp_s))
-
-
-def initial_state(config: Config, gains: ControllerGains) -> np.ndarray:
-    """The static equilibrium as a plant state vector (energy integrators at 0; the controller's
-    tracked static force at the value it believes)."""
-    eq = static_equilibrium(config, gains)
-    x0 = np.zeros(N_STATE)
-    x0[X_XP] = eq.piston_m
-    x0[X_PA1], x0[X_PA2] = eq.p_a1_Pa, eq.p_a2_Pa
-    x0[X_PP1], x0[X_PP2] = eq.p_p1_Pa, eq.p_p2_Pa
-    x0[X_PS] = eq.supply_Pa
-    x0[X_FORCE_REFERENCE] = controller_static_force(config)
-    x0[X_SPOOL] = eq.spool_m  # the dynamic spool starts at its equilibrium opening
-    return x0
 
 
 def _default_tip(config: Config) -> TipMotion:
@@ -150,17 +142,19 @@ def run_simulation(config: Config, gains: ControllerGains, tip: TipMotion | None
     sim = config.sim
     t_short = time_to_min_length(config)
     duration = min(sim.duration_s, t_short)
-    plant = plant_parameters(config, gains, gain_table)
-    params = plant.as_array(gain_table)
+    equilibrium = static_equilibrium(config, gains)
+    params = plant_parameters(config, gains, equilibrium)
+    tension = tension_gains(gains, gain_table)
     exc = excitation(tip, sim.ramp_s)
-    x0 = initial_state(config, gains)
+    x0 = initial_state(config, equilibrium)
     noise = measurement_noise(config.sensor, sim.duration_s)
     start = _time.perf_counter()
     if method == "reference":
-        raw = integrate_reference(x0, params, exc, noise, duration, sim.output_rate_hz,
-                                  sim.reference_rtol)
+        raw = integrate_reference(x0, params, tension, exc, noise, duration,
+                                  sim.output_rate_hz, sim.reference_rtol)
     else:
-        raw = integrate_fixed(x0, params, exc, noise, duration, sim.output_rate_hz, sim.dt_s)
+        raw = integrate_fixed(x0, params, tension, exc, noise, duration, sim.output_rate_hz,
+                              sim.dt_s)
     wall = _time.perf_counter() - start
     ended = None
     if t_short < sim.duration_s:
@@ -168,12 +162,12 @@ def run_simulation(config: Config, gains: ControllerGains, tip: TipMotion | None
                       detail=f"cable hauled in to L = {MIN_CABLE_LENGTH_M:g} m (winch.speed_m_s "
                              f"= {config.winch.speed_m_s:g} m/s from {config.cable.length_m:g} "
                              "m); the run ends here")
-    return _package(config, gains, plant.static_cable_force_N, params, exc, x0, raw, wall,
-                    method, ended)
+    return _package(config, gains, float(params[0]["static_cable_force_N"]), params, exc, x0, raw,
+                    wall, method, ended)
 
 
-def _package(config: Config, gains: ControllerGains, f_c0: float, params: np.ndarray, exc,
-             x0: np.ndarray, raw: RawRun, wall: float, method: str,
+def _package(config: Config, gains: ControllerGains, f_c0: float, params: np.ndarray,
+             exc: Excitation, x0: np.ndarray, raw: RawRun, wall: float, method: str,
              ended: Event | None) -> SimulationResult:
     rate = config.sim.output_rate_hz
     n = raw.output.shape[0]
@@ -181,8 +175,7 @@ def _package(config: Config, gains: ControllerGains, f_c0: float, params: np.nda
     series = {name: np.ascontiguousarray(raw.output[:, i]) for i, name in enumerate(CHANNELS)}
 
     def tip_hv(t: float) -> tuple[float, float]:
-        z, v, _ = tip_at(t, exc.kind, exc.omega_rad_s, exc.amplitude_m, exc.phase_rad,
-                         exc.breaks_s, exc.coefficients, exc.ramp_s)
+        z, v, _ = tip_at(t, exc.compiled())
         return z, v
 
     audit = energy_audit(params, 0.0, x0, tip_hv(0.0), raw.final_time_s, raw.final_state,

@@ -27,7 +27,7 @@ from analysis.sensing import noise_amplification, noise_density, noise_grid, sen
 from analysis.servo import spool_tf
 from hcctrl.app.cli import main
 from hcctrl.config import load_config
-from sim.measurement import measurement_noise
+from sim.components.sensor import measurement_noise
 from sim.metrics import compute_metrics
 
 BASE = load_config(None, [])

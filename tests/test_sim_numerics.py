@@ -69,8 +69,8 @@ def test_hermite_midpoint_exact_for_quintics():
     c = np.array([0.3, -1.2, 0.7, 2.0, -0.4, 0.9])
     f = np.polynomial.Polynomial(c)
     h = 0.37
-    z, v, a = hermite_midpoint(h, f(0), f.deriv()(0), f.deriv(2)(0), f(h), f.deriv()(h),
-                               f.deriv(2)(h))
+    z, v, a = hermite_midpoint(h, (f(0), f.deriv()(0), f.deriv(2)(0)),
+                               (f(h), f.deriv()(h), f.deriv(2)(h)))
     assert (z, v, a) == pytest.approx((f(h / 2), f.deriv()(h / 2), f.deriv(2)(h / 2)), rel=1e-12)
 
 

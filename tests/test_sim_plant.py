@@ -12,7 +12,7 @@ from hcctrl.dimensioning import G, dimension, static_cable_force
 from hcctrl.tip_motion import TipMotion
 from sim import CHANNELS, run_simulation
 from sim.components.mechanics import karnopp_friction
-from sim.parameters import static_equilibrium
+from sim.equilibrium import static_equilibrium
 
 KP = 0.082  # about the 6 dB gain of (6.37) on the baseline
 GAINS = ControllerGains(kp=KP)
@@ -220,25 +220,13 @@ def test_non_finite_state_is_reported_not_raised(baseline):
     assert math.isnan(r.energy_balance_error)
 
 
-def test_parameter_indices_follow_the_field_order():
-    """sim.parameters writes P_<FIELD> out by hand: each must be its field's position."""
-    from dataclasses import fields
-
-    from sim import parameters
-
-    names = [f.name for f in fields(parameters.PlantParameters)]
-    assert [getattr(parameters, "P_" + n.upper()) for n in names] == list(range(len(names)))
-    assert parameters.N_PARAMETERS == len(names)
-
-
 def test_every_plant_event_code_has_its_kind_and_text():
-    """The compiled loop's EV_* codes index sim.events.PLANT_EVENT_KINDS one to one."""
+    """The compiled loop's PlantEvent codes index sim.events.PLANT_EVENT_KINDS one to one."""
     from sim import events
 
-    codes = {name: value for name, value in vars(events).items() if name.startswith("EV_")}
-    assert sorted(codes.values()) == list(range(len(events.PLANT_EVENT_KINDS)))
-    for name, code in codes.items():
-        assert events.PLANT_EVENT_KINDS[code] == name[3:].lower()
+    assert [code.value for code in events.PlantEvent] == list(range(len(events.PLANT_EVENT_KINDS)))
+    for code in events.PlantEvent:
+        assert events.PLANT_EVENT_KINDS[code] == code.name.lower()
         event = events.plant_event(1.0, code, 2.0e5, 1.0e6)
-        assert event.kind == name[3:].lower() and event.detail
+        assert event.kind == code.name.lower() and event.detail
     assert len(set(events.EVENT_KINDS)) == len(events.EVENT_KINDS)

@@ -1,11 +1,18 @@
 """Compensator control law: P position control toward x_d = -z_meas/2 (6.1) with cable-tension
 feedback on the reference (section 6.7), optional velocity feedforward K_v x_d' and delay
-compensation of the measured heave (first-order prediction z + tau z')."""
+compensation of the measured heave (first-order prediction z + tau z').
+
+:func:`control_law` is the controller's block in :func:`sim.plant.evaluate`: measured heave and
+cable force in, spool command out; it integrates the tension feedback's two states (the
+integral term and the tracked static force of the drift remedy, :mod:`hcctrl.controller`).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from sim.components.mechanics import Cable, morison_drag
 
 
 @njit(cache=True)
@@ -45,27 +52,48 @@ def integral_shift_rate(force_error_N: float, integral_gain: float, integral_shi
 
 
 @njit(cache=True)
-def scheduled_gains(length_m: float, table: np.ndarray, start: int,
-                    n: int) -> tuple[float, float]:
-    """(K_I, K_P) interpolated linearly in the cable length, constant beyond the end knots.
+def gains_at(length_m: float, tension: np.record) -> tuple[float, float]:
+    """(K_I [m/(N s)], K_P [m/N]) at cable length ``length_m`` from a
+    :data:`sim.layout.TENSION_GAINS` record: interpolated linearly between the knots,
+    constant beyond the end knots.
 
-    ``table[start:]`` holds the ``n`` knot lengths [m], then the ``n`` K_I, then the ``n`` K_P.
-    Written out rather than two ``np.interp`` calls on slices: one knot search serves both
-    gains and nothing is allocated or reference-counted in the right-hand side (the slices
-    and ``np.interp`` doubled the run time).
+    Written out rather than two ``np.interp`` calls: one knot search serves both gains and
+    nothing is allocated in the right-hand side.
     """
-    ki, kp = start + n, start + 2 * n
-    if length_m <= table[start]:
-        return table[ki], table[kp]
-    last = n - 1
-    if length_m >= table[start + last]:
-        return table[ki + last], table[kp + last]
+    lengths_m = tension.lengths_m
+    integral_gains, proportional_gains = tension.integral_gains, tension.proportional_gains
+    if length_m <= lengths_m[0]:
+        return integral_gains[0], proportional_gains[0]
+    last = tension.knots - 1
+    if length_m >= lengths_m[last]:
+        return integral_gains[last], proportional_gains[last]
     j = 1
-    while table[start + j] < length_m:
+    while lengths_m[j] < length_m:
         j += 1
-    w = (length_m - table[start + j - 1]) / (table[start + j] - table[start + j - 1])
-    return (table[ki + j - 1] + w * (table[ki + j] - table[ki + j - 1]),
-            table[kp + j - 1] + w * (table[kp + j] - table[kp + j - 1]))
+    w = (length_m - lengths_m[j - 1]) / (lengths_m[j] - lengths_m[j - 1])
+    return (integral_gains[j - 1] + w * (integral_gains[j] - integral_gains[j - 1]),
+            proportional_gains[j - 1] + w * (proportional_gains[j] - proportional_gains[j - 1]))
+
+
+@njit(cache=True)
+def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
+                    p: np.record) -> float:
+    """The tension feedback's set point [N]: the cable force that carries the load along the
+    winch's payout profile, (6.4) without waves. The static F_c0(L) = F_c0(0) + mu g payout
+    (the submerged weight grows with the cable paid out); the drag (6.5) at the load's
+    quasi-static speed, the payout speed plus the rate at which the new cable stretches,
+    d(F_c0 L / EA)/dt = (F_c0 + mu g L) payout' / EA; and the inertia of the load and the
+    lumped cable during the winch's ramps. Without the last two the integral term would
+    drive the sheave to pull the cable in as the winch pays it out: at a payout speed v an
+    error dF moves the sheave by dF / (2 dD/dv) per second (a neutral mode of force control).
+    """
+    mu = p.cable_mass_per_length_kg_m
+    g = p.g
+    length = p.length0_m + payout_m
+    static = p.static_cable_force_N + mu * g * payout_m
+    load_speed = payout_speed_m_s * (1.0 + (static + mu * g * length) / p.ea_N)
+    return (static + morison_drag(p.drag_half_rho_cd_a, -load_speed)
+            - (p.load_mass_kg + mu * length) * payout_accel_m_s2)
 
 
 @njit(cache=True)
@@ -74,3 +102,34 @@ def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: f
     """x_v = K_p (x_d - x_p) + offset, saturated at +-x_v,max [m] (offset: the velocity
     feedforward K_v x_d' in runs, plus an open-loop spool input for linearisation)."""
     return min(max(kp * (reference_m - piston_m) + offset_m, -spool_max_m), spool_max_m)
+
+
+@njit(cache=True, inline="always")
+def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
+                measured: tuple[float, float, float], bypass_opening: float, dx: np.record,
+                sig: np.record) -> float:
+    """The spool command [m] from the measured heave (z, z', z'') and the cable force.
+
+    The set point follows the payout profile (a lowering) plus the drift remedy's tracked
+    offset of the static force; the tension gains (``tension``, a
+    :data:`sim.layout.TENSION_GAINS` record) follow L(t). The fault reaction centres the
+    spool as the bypass opens (section 6.8.2); no active cylinder, no command.
+    """
+    z_m, v_m = predicted_heave(measured[0], measured[1], measured[2], p.prediction_horizon_s)
+    f_set = force_set_point(cable.payout_m, cable.payout_speed_m_s,
+                            cable.payout_acceleration_m_s2, p) + x.force_estimate_N \
+        - p.static_cable_force_N
+    force_error = cable.force_N - f_set
+    k_i, k_pt = gains_at(cable.length_m, tension)
+    x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
+    dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
+                                                p.integral_leak_rate)
+    dx.force_estimate_N = p.force_reference_rate * force_error
+    sig.piston_reference_m = x_d
+    sig.cable_force_set_point_N = f_set
+    if not p.active_enabled:
+        return 0.0
+    # velocity feedforward K_v x_d' on the motion part x_d = -z_meas/2 of the reference
+    feedforward = -0.5 * p.velocity_feedforward_gain * v_m
+    return (1.0 - bypass_opening) * spool_command(p.kp, x_d, x.x_p, p.spool_max_m,
+                                                  p.spool_offset_m + feedforward)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 
@@ -24,3 +25,23 @@ def gas_energy(p_Pa: float, volume_m3: float, kappa: float) -> float:
     if kappa - 1.0 > 1e-9:
         return p_Pa * volume_m3 / (kappa - 1.0)
     return p_Pa * volume_m3 * math.log(p_Pa)
+
+
+@njit(cache=True, inline="always")
+def passive_cylinder(x: np.record, p: np.record, dx: np.record, sig: np.record) -> float:
+    """The passive cylinder's force on the piston, F = p_P1 A_P1 - p_P2 A_P2 (6.14) [N] (0
+    when not fitted); writes the gas pressure rates (6.15)-(6.16) and the gas volume."""
+    x_p = x.x_p
+    v_g1 = p.volume_p10_m3 + p.area_p1_m2 * x_p
+    if not p.passive_enabled:
+        dx.p_p1 = 0.0
+        dx.p_p2 = 0.0
+        sig.gas_volume_m3 = 0.0
+        return 0.0
+    p_p1, p_p2 = x.p_p1, x.p_p2
+    a_p1, a_p2 = p.area_p1_m2, p.area_p2_m2
+    v_g2 = p.volume_p20_m3 - a_p2 * x_p
+    dx.p_p1 = gas_pressure_rate(p_p1, v_g1, a_p1 * x.v_p, p.kappa)
+    dx.p_p2 = gas_pressure_rate(p_p2, v_g2, -a_p2 * x.v_p, p.kappa)
+    sig.gas_volume_m3 = v_g1
+    return p_p1 * a_p1 - p_p2 * a_p2

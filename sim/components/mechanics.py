@@ -1,14 +1,31 @@
-"""Mechanical components: cable (6.2-6.3), load (6.4-6.5), sheave friction and end stops (6.6).
+"""Mechanical components: cable (6.2-6.3) with the winch, load (6.4-6.5), sheave with
+friction and end stops (6.6).
 
 Forces are positive up (z up). The sheave equation is written in the vessel frame,
 m_t (x_p'' + z_tip'') = sum of forces, (6.6) with the cylinder base moving with the vessel.
+The laws are scalar functions; :func:`cable`, :func:`sheave` and :func:`load` are the blocks
+:func:`sim.plant.evaluate` connects: they read their states and parameters by name
+(:mod:`sim.layout`) and write their state rates, energy flows and signals.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
+import numpy as np
 from numba import njit
+
+
+class Cable(NamedTuple):
+    """The cable and winch at one instant, as :func:`cable` computes them."""
+
+    payout_m: float
+    payout_speed_m_s: float
+    payout_acceleration_m_s2: float
+    length_m: float
+    elongation_m: float
+    force_N: float
 
 
 @njit(cache=True)
@@ -114,3 +131,70 @@ def karnopp_friction(v_m_s: float, other_forces_N: float, coulomb_N: float, band
         return -coulomb_N * math.copysign(1.0, v_m_s)
     hold = other_forces_N + stick_damping_N_s_m * v_m_s
     return -min(max(hold, -coulomb_N), coulomb_N)
+
+
+@njit(cache=True, inline="always")
+def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
+          sig: np.record) -> Cable:
+    """The cable (6.2)-(6.3) between the crane tip and the load, paid out by the winch.
+
+    Writes the winch's power into ``dx``: payout against the tension, plus the explicit time
+    variation of the stored energies as L grows (K_c = EA/L, the lumped cable mass).
+    """
+    payout, v_w, a_w = winch_payout(t, p.winch_speed_m_s, p.payout_max_m, p.winch_ramp_s)
+    length = p.length0_m + payout
+    k_c = p.ea_N / length
+    elongation = (p.elongation0_m + z_tip + 2.0 * (x.x_p - p.piston0_m) - x.z_lo - payout)
+    f_c = cable_force(k_c, elongation)
+    mu = p.cable_mass_per_length_kg_m
+    k_rate = -p.ea_N * v_w / (length * length)
+    stretch = max(elongation, 0.0)
+    dx.energy_winch_work = (-f_c * v_w + 0.5 * k_rate * stretch * stretch
+                            + 0.5 * mu * v_w * x.v_lo * x.v_lo + mu * v_w * p.g * x.z_lo)
+    sig.winch_payout_m = payout
+    sig.cable_length_m = length
+    sig.cable_force_N = f_c
+    return Cable(payout, v_w, a_w, length, elongation, f_c)
+
+
+@njit(cache=True, inline="always")
+def sheave(x: np.record, p: np.record, f_c: float, f_passive: float, f_active: float,
+           a_tip: float, dx: np.record, sig: np.record) -> float:
+    """The sheave (6.6) in the vessel frame, with Karnopp friction and end stops.
+
+    ``f_passive`` and ``f_active`` are the forces of the two cylinders on the piston [N].
+    Returns the total force of the cylinder on the sheave (friction and contacts included)
+    [N], the force the vessel works against.
+    """
+    x_p, v_p = x.x_p, x.v_p
+    m_t = p.sheave_mass_kg
+    viscous = p.viscous_N_s_m * v_p
+    f_stop, stop_spring_power = end_stop_force(x_p, v_p, p.half_stroke_m,
+                                               p.end_stop_stiffness_N_m,
+                                               p.end_stop_damping_N_s_m)
+    f_c_sheave = p.static_cable_force_N if p.cable_held else f_c
+    others = (-m_t * p.g - 2.0 * f_c_sheave + f_passive + f_active - viscous + f_stop
+              - m_t * a_tip + p.sheave_force_N)
+    f_friction = karnopp_friction(v_p, others, p.coulomb_N, p.stick_velocity_m_s,
+                                  p.stick_damping_N_s_m)
+    dx.x_p = v_p
+    dx.v_p = (others + f_friction) / m_t
+    dx.energy_friction_viscous = viscous * v_p
+    dx.energy_friction_coulomb = -f_friction * v_p
+    dx.energy_end_stop = -f_stop * v_p - stop_spring_power
+    sig.end_stop_contact = 1.0 if abs(x_p) > p.half_stroke_m else 0.0
+    return f_passive + f_active - viscous + f_friction + f_stop
+
+
+@njit(cache=True, inline="always")
+def load(x: np.record, p: np.record, f_c: float, length_m: float, dx: np.record) -> None:
+    """The load (6.4)-(6.5): cable force, submerged weight and Morison drag; the cable's mass
+    lumped with the load, proportional to L."""
+    v_lo = x.v_lo
+    mu = p.cable_mass_per_length_kg_m
+    m_load = p.load_mass_kg + mu * length_m
+    weight = (p.load_dry_mass_kg + mu * length_m) * p.g - p.buoyancy_N
+    drag = morison_drag(p.drag_half_rho_cd_a, v_lo)
+    dx.z_lo = v_lo
+    dx.v_lo = (f_c - weight - drag) / m_load
+    dx.energy_drag = drag * v_lo

@@ -8,11 +8,26 @@ anti-cavitation make-up), so that the active piston follows the passive cylinder
 compensator falls back to passive compensation. The bypass opening s (0..1) is a plant state;
 it rises with a first-order opening time once tripped and never closes again, which latches
 the trip. Without a passive cylinder no fallback is fitted: the active cylinder carries the
-load, and only a balance valve can hold it (fig. 6.26)."""
+load, and only a balance valve can hold it (fig. 6.26).
+
+:func:`supply` and :func:`fault_reaction` are the supply's blocks in :func:`sim.plant.evaluate`.
+"""
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
+import numpy as np
 from numba import njit
+
+
+class SupplyFlows(NamedTuple):
+    """The supply's flows at one instant."""
+
+    displacement: float  # swashplate fraction 0..1
+    pump_m3_s: float
+    relief_m3_s: float
+    drain_m3_s: float  # the line's drain after a loss of supply
 
 
 @njit(cache=True)
@@ -44,3 +59,23 @@ def bypass_opening_rate(tripped: bool, opening: float, opening_time_s: float) ->
     if tripped:
         return (1.0 - opening) / opening_time_s
     return 0.0
+
+
+@njit(cache=True, inline="always")
+def supply(t: float, p: np.record, p_s: float) -> SupplyFlows:
+    """Pump, relief valve and the loss-of-supply drain at supply pressure ``p_s`` [Pa]."""
+    lost = t >= p.loss_time_s
+    alpha = swashplate_fraction(p_s, p.supply_reference_Pa, p.swashplate_gain_per_Pa, lost)
+    q_relief = relief_flow(p_s, p.relief_Pa, p.relief_gain_m3_s_Pa)
+    q_drain = p.drain_gain_m3_s_Pa * (p_s - p.tank_Pa) if lost else 0.0
+    return SupplyFlows(alpha, alpha * p.pump_flow_max_m3_s, q_relief, q_drain)
+
+
+@njit(cache=True, inline="always")
+def fault_reaction(x: np.record, p: np.record, dx: np.record) -> float:
+    """The bypass opening s (0..1) after the supply monitor (module docstring); writes ds/dt."""
+    bypass = min(max(x.bypass_opening, 0.0), 1.0)
+    tripped = p.active_enabled and monitor_tripped(p.fallback_fitted, max(x.p_s, 0.0),
+                                                   p.monitor_trip_Pa, bypass)
+    dx.bypass_opening = bypass_opening_rate(tripped, bypass, p.bypass_opening_time_s)
+    return bypass

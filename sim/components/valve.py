@@ -7,13 +7,32 @@ Per-port turbulent orifice q = C_d b x_v sqrt(2 dp / rho) (6.18, (6.22) per pass
 
 which keeps dq/dp finite at dp = 0 (the pure square root makes the chamber equations
 infinitely stiff there) and differs from (6.18) by less than 0.01 % above 10 dp_tr.
+
+:func:`spool` (the spool position the flow sees) and :func:`port_flows` (the flows through the
+metering edges, the balance valve and the fallback bypass) are the valve's blocks in
+:func:`sim.plant.evaluate`.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
+import numpy as np
 from numba import njit
+
+
+class PortFlows(NamedTuple):
+    """Flows through the valve's ports [m^3/s] and the power they dissipate [W]."""
+
+    chamber1_m3_s: float  # into chamber 1: S->1 or 1->T edge and the bypass
+    chamber2_m3_s: float  # into chamber 2
+    from_supply_m3_s: float
+    to_tank_m3_s: float  # returned to tank by the edges and the bypass
+    throttling_W: float
+    balance_valve_W: float
+    bypass_W: float
+    holding: bool  # the balance valve blocks an outflow the servo valve asks for
 
 
 @njit(cache=True)
@@ -84,3 +103,57 @@ def spool_acceleration(omega_s: float, zeta_s: float, command_m: float, spool_m:
     """
     return (omega_s * omega_s * (command_m - spool_m)
             - 2.0 * zeta_s * omega_s * spool_velocity_m_s)
+
+
+@njit(cache=True, inline="always")
+def spool(x: np.record, p: np.record, command_m: float, dx: np.record,
+          sig: np.record) -> float:
+    """The spool position x_v the flow sees [m]: the command itself, or with spool dynamics
+    (w_s > 0) the spool state clipped to the stroke; 0 without an active cylinder. Writes the
+    spool's state rates and the saturation signal."""
+    x_v_max = p.spool_max_m
+    x_v = command_m if p.active_enabled else 0.0
+    omega_s = p.spool_omega_rad_s
+    dv_spool = 0.0
+    if omega_s > 0.0:  # dynamic spool: the flow sees its position, clipped to the stroke
+        x_v = min(max(x.x_v, -x_v_max), x_v_max) if p.active_enabled else 0.0
+        dv_spool = spool_acceleration(omega_s, p.spool_damping_ratio, command_m, x.x_v, x.v_v)
+    dx.x_v = x.v_v if omega_s > 0.0 else 0.0
+    dx.v_v = dv_spool
+    sig.spool_position_m = x_v
+    sig.spool_saturated = 1.0 if max(abs(x_v), abs(command_m)) >= x_v_max else 0.0
+    return x_v
+
+
+@njit(cache=True, inline="always")
+def port_flows(p: np.record, x_v: float, bypass_opening: float, p_s: float, p_a1: float,
+               p_a2: float) -> PortFlows:
+    """The four-way servo valve (6.18): edges S->1, 2->T for x_v > 0, S->2, 1->T for x_v < 0,
+    the balance valve on chamber 1 and the fallback bypass (float centre: both chambers to
+    tank, which also makes up the oil an expanding chamber draws)."""
+    p_t = p.tank_Pa
+    k_or = p.orifice_gain
+    dp_tr = p.orifice_transition_Pa
+    g_pos = k_or * max(x_v, 0.0)
+    g_neg = k_or * max(-x_v, 0.0)
+    balance = p.balance_enabled
+    crack = p.balance_crack_Pa
+    q_s1, w_s1, b_s1 = chamber_port_flow(g_pos, p_s, p_a1, dp_tr, balance, crack)
+    q_t1, w_t1, b_t1 = chamber_port_flow(g_neg, p_t, p_a1, dp_tr, balance, crack)
+    q_s2 = orifice_flow(g_neg, p_s - p_a2, dp_tr)
+    q_t2 = orifice_flow(g_pos, p_t - p_a2, dp_tr)
+    holding = balance and (balance_valve_holding(g_pos, p_s, p_a1, crack)
+                           or balance_valve_holding(g_neg, p_t, p_a1, crack))
+    g_by = bypass_opening * p.bypass_gain
+    q_b1 = orifice_flow(g_by, p_t - p_a1, dp_tr)
+    q_b2 = orifice_flow(g_by, p_t - p_a2, dp_tr)
+    return PortFlows(
+        chamber1_m3_s=q_s1 + q_t1 + q_b1,
+        chamber2_m3_s=q_s2 + q_t2 + q_b2,
+        from_supply_m3_s=q_s1 + q_s2,
+        to_tank_m3_s=-(q_t1 + q_t2 + q_b1 + q_b2),
+        throttling_W=w_s1 + w_t1 + (p_s - p_a2) * q_s2 + (p_t - p_a2) * q_t2,
+        balance_valve_W=b_s1 + b_t1,
+        bypass_W=(p_t - p_a1) * q_b1 + (p_t - p_a2) * q_b2,
+        holding=holding,
+    )
