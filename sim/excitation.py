@@ -3,11 +3,13 @@
 Two representations, both with the ramp-in applied here (a C2 quintic smoothstep over
 ``sim.ramp_s``, so the acceleration starts continuously from rest):
 
-* harmonic: z = sum a_n cos(w_n t + phi_n), evaluated by rotating the phasors step by step in
-  the fixed-step loop (exact trigonometric values are restored periodically) or directly at
-  any t for the reference path;
+* harmonic: z = sum a_n cos(w_n t + phi_n) = Re sum a_n e^{i(w_n t + phi_n)}, evaluated in
+  the fixed-step loop by rotating the phasors step by step and summing them in one vectorised
+  pass (:func:`rotate_phasors`; exact values every :data:`RESYNC_STEPS` steps), the step's
+  midpoint from the quintic Hermite interpolant of its ends; directly at any t for the
+  reference path (:func:`tip_at`);
 * sampled (replayed log): the TipMotion's cubic spline, as piecewise-polynomial coefficients on
-  its breakpoints.
+  its breakpoints (the fixed-step loop walks the pieces forward, :func:`next_piece_index`).
 """
 
 from __future__ import annotations
@@ -110,63 +112,28 @@ def harmonic_at(t: float, omega: np.ndarray, amp: np.ndarray,
     return z, v, a
 
 
-@njit(cache=True)
-def phasor_sum(amp: np.ndarray, aw: np.ndarray, aw2: np.ndarray, cos_phase: np.ndarray,
-               sin_phase: np.ndarray) -> tuple[float, float, float]:
-    """z, z', z'' of the component sum from the components' current cos/sin of phase.
-
-    ``aw`` = a_n w_n and ``aw2`` = a_n w_n^2 are precomputed by the caller (the fixed-step
-    loop advances the phasors by rotation and calls this every step).
-    """
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def phasor_sum(re: np.ndarray, im: np.ndarray, omega: np.ndarray,
+               omega2: np.ndarray) -> Kinematics:
+    """z, z', z'' of the component sum from the components' phasors a_n e^{i(w_n t + phi_n)}
+    (``re``, ``im``), ``omega2`` = w_n^2: z = sum re, z' = -sum w im, z'' = -sum w^2 re. The
+    sum may be reassociated (vectorised): its rounding then depends on the vector width, at
+    the 1e-16 relative level."""
     z = 0.0
     v = 0.0
     a = 0.0
-    for j in range(amp.size):
-        z += amp[j] * cos_phase[j]
-        v -= aw[j] * sin_phase[j]
-        a -= aw2[j] * cos_phase[j]
+    for j in range(re.size):
+        z += re[j]
+        v -= omega[j] * im[j]
+        a -= omega2[j] * re[j]
     return z, v, a
 
 
 @njit(cache=True)
-def delayed_phasor_sum(amp: np.ndarray, aw: np.ndarray, aw2: np.ndarray,
-                       cos_phase: np.ndarray, sin_phase: np.ndarray, cos_delay: np.ndarray,
-                       sin_delay: np.ndarray) -> tuple[float, float, float]:
-    """z, z', z'' of the component sum a delay tau earlier, from the current phasors.
-
-    Each phasor is rotated back by w_n tau (``cos_delay``, ``sin_delay`` = cos, sin of
-    w_n tau): cos(phi - w tau) = cos phi cos w tau + sin phi sin w tau, and likewise sin.
-    """
-    z = 0.0
-    v = 0.0
-    a = 0.0
-    for j in range(amp.size):
-        c = cos_phase[j] * cos_delay[j] + sin_phase[j] * sin_delay[j]
-        s = sin_phase[j] * cos_delay[j] - cos_phase[j] * sin_delay[j]
-        z += amp[j] * c
-        v -= aw[j] * s
-        a -= aw2[j] * c
-    return z, v, a
-
-
-@njit(cache=True)
-def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, float, float]:
-    """Unramped z, z', z'' of the cubic spline at ``t`` (held at the end values outside)."""
-    n = breaks.size - 1
-    if t <= breaks[0]:
-        i = 0
-        t = breaks[0]
-    elif t >= breaks[n]:
-        i = n - 1
-        t = breaks[n]
-    else:  # bisection: breaks[i] <= t < breaks[i + 1]
-        i, upper = 0, n
-        while upper - i > 1:
-            middle = (i + upper) // 2
-            if breaks[middle] <= t:
-                i = middle
-            else:
-                upper = middle
+def spline_piece(t: float, breaks: np.ndarray, coef: np.ndarray, i: int) -> Kinematics:
+    """Unramped z, z', z'' of piece ``i`` of the cubic spline at ``t``, ``t`` held to the
+    spline's span (the end values outside)."""
+    t = min(max(t, breaks[0]), breaks[breaks.size - 1])
     d = t - breaks[i]
     c0, c1, c2, c3 = coef[0, i], coef[1, i], coef[2, i], coef[3, i]
     z = ((c0 * d + c1) * d + c2) * d + c3
@@ -176,53 +143,126 @@ def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, f
 
 
 @njit(cache=True)
-def tip_at(t: float, source: tuple) -> Kinematics:
-    """Ramped crane-tip heave [m], velocity [m/s] and acceleration [m/s^2] at ``t`` of the
-    tip motion ``source`` (:meth:`Excitation.compiled`)."""
-    harmonic, omega, amp, phase, breaks, coef, ramp_s = source
-    if harmonic:
-        motion = harmonic_at(t, omega, amp, phase)
-    else:
-        motion = sampled_at(t, breaks, coef)
-    return apply_ramp(t, ramp_s, motion)
+def piece_index(t: float, breaks: np.ndarray) -> int:
+    """The spline piece i holding ``t``, breaks[i] <= t < breaks[i + 1] (the first or the last
+    piece outside the span), by bisection."""
+    i, upper = 0, breaks.size - 2
+    if t >= breaks[upper]:
+        return upper
+    while upper - i > 1:
+        middle = (i + upper) // 2
+        if breaks[middle] <= t:
+            i = middle
+        else:
+            upper = middle
+    return i
 
 
 @njit(cache=True)
-def hermite_midpoint(h: float, start: Kinematics, end: Kinematics) -> Kinematics:
-    """z, z', z'' at the midpoint of a step of length ``h`` from the quintic Hermite
-    interpolant of (z, z', z'') at both ends; error O(h^6 z^(6)), O(h^4 z^(6)) for z''."""
+def next_piece_index(t: float, breaks: np.ndarray, i: int) -> int:
+    """:func:`piece_index` for a time ``t`` at or after the one that gave piece ``i``: a walk
+    forward, amortised O(1) along a run."""
+    last = breaks.size - 2
+    while i < last and breaks[i + 1] <= t:
+        i += 1
+    return i
+
+
+@njit(cache=True)
+def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> Kinematics:
+    """Unramped z, z', z'' of the cubic spline at ``t`` (held at the end values outside)."""
+    return spline_piece(t, breaks, coef, piece_index(t, breaks))
+
+
+@njit(cache=True)
+def motion_at(t: float, source: tuple) -> Kinematics:
+    """Unramped crane-tip heave [m], velocity [m/s] and acceleration [m/s^2] at ``t`` of the
+    tip motion ``source`` (:meth:`Excitation.compiled`), evaluated directly."""
+    harmonic, omega, amp, phase, breaks, coef, _ = source
+    if harmonic:
+        return harmonic_at(t, omega, amp, phase)
+    return sampled_at(t, breaks, coef)
+
+
+@njit(cache=True)
+def tip_at(t: float, source: tuple) -> Kinematics:
+    """The crane-tip motion of :func:`motion_at` with the ramp-in applied."""
+    return apply_ramp(t, source[6], motion_at(t, source))
+
+
+@njit(cache=True, inline="always")
+def hermite_at(h: float, s: float, start: Kinematics, end: Kinematics) -> Kinematics:
+    """z, z', z'' at the fraction ``s`` (0..1) of a step of length ``h`` from the quintic
+    Hermite interpolant of (z, z', z'') at both ends; error O(h^6 z^(6)) in z, O(h^4 z^(6))
+    in z''. Inlined where it is used, so that a constant ``s`` folds the basis."""
     z0, v0, a0 = start
     z1, v1, a1 = end
-    z = 0.5 * (z0 + z1) + 5.0 / 32.0 * h * (v0 - v1) + h * h / 64.0 * (a0 + a1)
-    v = 15.0 / (8.0 * h) * (z1 - z0) - 7.0 / 16.0 * (v0 + v1) + h / 32.0 * (a1 - a0)
-    a = 1.5 / h * (v1 - v0) - 0.25 * (a0 + a1)
-    return z, v, a
+    s2, s3 = s * s, s * s * s
+    s4, s5 = s3 * s, s3 * s2
+    # the basis of z0, h v0, h^2 a0, h^2 a1, h v1, z1 and its first two derivatives in s
+    b = (1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5, s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5,
+         0.5 * (s2 - 3.0 * s3 + 3.0 * s4 - s5), 0.5 * s3 - s4 + 0.5 * s5,
+         -4.0 * s3 + 7.0 * s4 - 3.0 * s5, 10.0 * s3 - 15.0 * s4 + 6.0 * s5)
+    d = (-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
+         s - 4.5 * s2 + 6.0 * s3 - 2.5 * s4, 1.5 * s2 - 4.0 * s3 + 2.5 * s4,
+         -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 30.0 * s2 - 60.0 * s3 + 30.0 * s4)
+    dd = (-60.0 * s + 180.0 * s2 - 120.0 * s3, -36.0 * s + 96.0 * s2 - 60.0 * s3,
+          1.0 - 9.0 * s + 18.0 * s2 - 10.0 * s3, 3.0 * s - 12.0 * s2 + 10.0 * s3,
+          -24.0 * s + 84.0 * s2 - 60.0 * s3, 60.0 * s - 180.0 * s2 + 120.0 * s3)
+    w = (z0, h * v0, h * h * a0, h * h * a1, h * v1, z1)
+    z = v = a = 0.0
+    for k in range(6):
+        z += b[k] * w[k]
+        v += d[k] * w[k]
+        a += dd[k] * w[k]
+    return z, v / h, a / (h * h)
+
+
+@njit(cache=True, inline="always")
+def hermite_midpoint(h: float, start: Kinematics, end: Kinematics) -> Kinematics:
+    """:func:`hermite_at` at the midpoint of the step."""
+    return hermite_at(h, 0.5, start, end)
 
 
 @njit(cache=True)
 def resync_due(step: int) -> bool:
-    """Whether step number ``step`` takes exact phasors (:func:`resync_phasors`) instead of a
+    """Whether step number ``step`` takes exact phasors (:func:`exact_phasors`) instead of a
     rotation: every :data:`RESYNC_STEPS` steps, so that the recurrence's rounding does not
     accumulate."""
     return step % RESYNC_STEPS == 0
 
 
 @njit(cache=True)
-def rotate_phasors(cos_phase: np.ndarray, sin_phase: np.ndarray, cos_step: np.ndarray,
-                   sin_step: np.ndarray) -> None:
-    """Advance the components' phasors (cos, sin of w_n t + phi_n, in place) by one step:
-    a rotation by (``cos_step``, ``sin_step``) = (cos, sin) of w_n dt."""
-    for j in range(cos_phase.size):
-        c = cos_phase[j] * cos_step[j] - sin_phase[j] * sin_step[j]
-        sin_phase[j] = sin_phase[j] * cos_step[j] + cos_phase[j] * sin_step[j]
-        cos_phase[j] = c
+def start_phasors(amp: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The phasors a_n e^{i phi_n} at t = 0 (real and imaginary parts)."""
+    return amp * np.cos(phase), amp * np.sin(phase)
+
+
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def rotate_phasors(re: np.ndarray, im: np.ndarray, cos_step: np.ndarray, sin_step: np.ndarray,
+                   omega: np.ndarray, omega2: np.ndarray) -> Kinematics:
+    """Advance the phasors (in place) by one step, a rotation by e^{i w_n dt} (``cos_step``,
+    ``sin_step``), and return their sum as :func:`phasor_sum` (one pass over the components,
+    vectorised)."""
+    z = 0.0
+    v = 0.0
+    a = 0.0
+    for j in range(re.size):
+        c = re[j] * cos_step[j] - im[j] * sin_step[j]
+        s = im[j] * cos_step[j] + re[j] * sin_step[j]
+        re[j] = c
+        im[j] = s
+        z += c
+        v -= omega[j] * s
+        a -= omega2[j] * c
+    return z, v, a
 
 
 @njit(cache=True)
-def resync_phasors(t: float, cos_phase: np.ndarray, sin_phase: np.ndarray, omega: np.ndarray,
-                   phase: np.ndarray) -> None:
-    """The components' phasors at ``t`` from the exact cos and sin (in place)."""
-    for j in range(cos_phase.size):
+def exact_phasors(t: float, re: np.ndarray, im: np.ndarray, amp: np.ndarray, omega: np.ndarray,
+                  phase: np.ndarray) -> None:
+    """The phasors at ``t`` from the exact cos and sin (in place)."""
+    for j in range(re.size):
         arg = omega[j] * t + phase[j]
-        cos_phase[j] = math.cos(arg)
-        sin_phase[j] = math.sin(arg)
+        re[j] = amp[j] * math.cos(arg)
+        im[j] = amp[j] * math.sin(arg)

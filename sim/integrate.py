@@ -25,7 +25,15 @@ import numpy as np
 from numba import njit
 from scipy.integrate import solve_ivp
 
-from sim.components.sensor import MeasurementNoise, noise_at
+from sim.components.sensor import (
+    MeasurementNoise,
+    delay_line,
+    delay_steps,
+    delayed,
+    noise_along,
+    noise_at,
+    push,
+)
 from sim.events import (
     DETECTOR_FLAGS,
     PlantEvent,
@@ -39,13 +47,14 @@ from sim.events import (
 from sim.excitation import (
     Excitation,
     apply_ramp,
-    delayed_phasor_sum,
+    exact_phasors,
     hermite_midpoint,
+    motion_at,
     phasor_sum,
     resync_due,
-    resync_phasors,
     rotate_phasors,
     sampled_at,
+    start_phasors,
     tip_at,
 )
 from sim.layout import (
@@ -176,77 +185,69 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
     :meth:`MeasurementNoise.compiled`).
 
     Per step: the tip motion at the step's end and midpoint (the rotated phasors and their
-    quintic Hermite midpoint, or the replayed record's spline); the sensor's delayed tip
-    motion (the same phasors rotated back by w tau, or the spline at t - tau) and its noise;
-    the plant at the step's start, its output sample and its events; the RK4 step.
+    quintic Hermite midpoint, or the replayed record's spline); the motion sensor's inputs,
+    the tip motion tau earlier from its delay line and the noise; the plant at the step's
+    start, its output sample and its events; the RK4 step. What the step computes at its end
+    serves the next step's start.
     """
     p, tension, flags, log = params[0], tension_gains[0], detector_flags[0], event_log[0]
     x, xv = records[STATE], floats[STATE]
     sig, sv = signals[0], signal_floats[0]  # the signals at each step's start
-    tau = p.sensor_delay_s
-    delayed = tau > 0.0
     harmonic, omega, amp, phase, breaks, coef, ramp_s = source
     noise_breaks, noise_coef = noise
-    # the harmonic components' phasors: cos, sin of the phase now, of one step and of tau
-    cr, ci = np.cos(phase), np.sin(phase)
-    rc, rs = np.cos(omega * dt), np.sin(omega * dt)
-    cos_tau, sin_tau = np.cos(omega * tau), np.sin(omega * tau)
-    aw, aw2 = amp * omega, amp * omega * omega
-    if harmonic:
-        z0 = phasor_sum(amp, aw, aw2, cr, ci)
-        zd0 = delayed_phasor_sum(amp, aw, aw2, cr, ci, cos_tau, sin_tau)
-    else:
-        z0, zd0 = sampled_at(0.0, breaks, coef), sampled_at(-tau, breaks, coef)
+    tau = p.sensor_delay_s
+    sensed = tau > 0.0
+    # the harmonic components' phasors a_n e^{i(w_n t + phi_n)} and their rotation per step
+    re, im = start_phasors(amp, phase)
+    rot_c, rot_s = np.cos(omega * dt), np.sin(omega * dt)
+    omega2 = omega * omega
+    ring = delay_line(source, dt, tau)
+    lag_steps, lag_fraction = delay_steps(tau, dt)
     half = 0.5 * dt
+    z0 = motion_at(0.0, source)  # unramped tip motion at the step's start
+    tip0 = apply_ramp(0.0, ramp_s, z0)
+    d0 = delayed(ring, 0, lag_steps, lag_fraction, dt)  # unramped, tau earlier
+    sensor0 = apply_ramp(-tau, ramp_s, d0) if sensed else tip0
+    noise0, piece = noise_along(0.0, noise_breaks, noise_coef, 0)
     for i in range(n_steps):
         t = i * dt
         t1 = t + dt
-        # tip motion at the step's end and midpoint
+        # the tip motion at the step's end and midpoint
         if harmonic:
             if resync_due(i + 1):
-                resync_phasors(t1, cr, ci, omega, phase)
+                exact_phasors(t1, re, im, amp, omega, phase)
+                z1 = phasor_sum(re, im, omega, omega2)
             else:
-                rotate_phasors(cr, ci, rc, rs)
-            z1 = phasor_sum(amp, aw, aw2, cr, ci)
+                z1 = rotate_phasors(re, im, rot_c, rot_s, omega, omega2)
             zm = hermite_midpoint(dt, z0, z1)
         else:
-            z1, zm = sampled_at(t1, breaks, coef), sampled_at(t + half, breaks, coef)
-        tip0 = apply_ramp(t, ramp_s, z0)
-        tipm = apply_ramp(t + half, ramp_s, zm)
+            zm, z1 = sampled_at(t + half, breaks, coef), sampled_at(t1, breaks, coef)
+        tip_m = apply_ramp(t + half, ramp_s, zm)
         tip1 = apply_ramp(t1, ramp_s, z1)
-        # the motion sensor: the tip motion tau earlier, and the noise
-        if delayed:
-            if harmonic:
-                zd1 = delayed_phasor_sum(amp, aw, aw2, cr, ci, cos_tau, sin_tau)
-                zdm = hermite_midpoint(dt, zd0, zd1)
-            else:
-                zd1 = sampled_at(t1 - tau, breaks, coef)
-                zdm = sampled_at(t + half - tau, breaks, coef)
-            m0 = apply_ramp(t - tau, ramp_s, zd0)
-            mm = apply_ramp(t + half - tau, ramp_s, zdm)
-            m1 = apply_ramp(t1 - tau, ramp_s, zd1)
-            zd0 = zd1
+        # the motion sensor's inputs: the tip motion tau earlier, the noise
+        if sensed:
+            push(ring, i + 1, z1)
+            d1 = delayed(ring, i + 1, lag_steps, lag_fraction, dt)
+            sensor_m = apply_ramp(t + half - tau, ramp_s, hermite_midpoint(dt, d0, d1))
+            sensor1 = apply_ramp(t1 - tau, ramp_s, d1)
+            d0 = d1
         else:
-            m0, mm, m1 = tip0, tipm, tip1
-        n0 = noise_at(t, noise_breaks, noise_coef)
-        nm = noise_at(t + half, noise_breaks, noise_coef)
-        n1 = noise_at(t1, noise_breaks, noise_coef)
+            sensor_m, sensor1 = tip_m, tip1
+        noise_m, piece = noise_along(t + half, noise_breaks, noise_coef, piece)
+        noise1, piece = noise_along(t1, noise_breaks, noise_coef, piece)
         # the plant at the step's start: its output sample and its events; the step
-        evaluate(t, x, p, tension, tip0, m0, n0, records[K1], sig)
+        evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
         if i % stride == 0:
             record(out[i // stride], xv, sv, sources)
         detect(t, x, sig, p, flags, log)
-        rk4_step(t, dt, records, floats, p, tension, (tipm, mm, nm), (tip1, m1, n1),
-                 signals[1])
-        z0 = z1
+        rk4_step(t, dt, records, floats, p, tension, (tip_m, sensor_m, noise_m),
+                 (tip1, sensor1, noise1), signals[1])
         if not _all_finite(xv):
             non_finite(log, t1, p)
             return i + 1, False
+        z0, tip0, sensor0, noise0 = z1, tip1, sensor1, noise1
     t_end = n_steps * dt
-    tip_end = apply_ramp(t_end, ramp_s, z0)
-    m_end = apply_ramp(t_end - tau, ramp_s, zd0) if delayed else tip_end
-    evaluate(t_end, x, p, tension, tip_end, m_end, noise_at(t_end, noise_breaks, noise_coef),
-             records[K1], sig)
+    evaluate(t_end, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
     if n_steps % stride == 0:
         record(out[n_steps // stride], xv, sv, sources)
     detect(t_end, x, sig, p, flags, log)
@@ -313,9 +314,9 @@ def derivative(t: float, x: np.ndarray, params: np.ndarray, tension_gains: np.nd
     p = params[0]
     tip = tip_at(t, source)
     tau = p.sensor_delay_s
-    delayed = tip_at(t - tau, source) if tau > 0.0 else tip
-    evaluate(t, x[0], p, tension_gains[0], tip, delayed, noise_at(t, noise[0], noise[1]),
-             dx[0], signals[0])
+    late = tip_at(t - tau, source) if tau > 0.0 else tip
+    evaluate(t, x[0], p, tension_gains[0], tip, late, noise_at(t, noise[0], noise[1]), dx[0],
+             signals[0])
 
 
 def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,

@@ -175,6 +175,25 @@ def test_sim_reference_is_the_delayed_tip_heave():
     np.testing.assert_allclose(x_d[2:], -0.5 * z[:-2], atol=1e-12)
 
 
+@pytest.mark.parametrize("sea", ["regular", "irregular"])
+def test_sim_reference_between_steps_is_the_delayed_tip_heave(sea):
+    """A delay of no whole number of steps (0.1037 s at dt = 2 ms): the delay line's quintic
+    Hermite reading between steps against the TipMotion evaluated at t - tau, within its
+    O(h^6 z^(6)) interpolation error (ramp-in included)."""
+    from hcctrl.vessel import crane_tip_motion
+
+    tau = 0.1037
+    config = BASE.replace(**{**SHORT, **SEAS[sea], "sensor.delay_s": tau})
+    r = sim.run_simulation(config, analysis.configured_gains(config))
+    tip = crane_tip_motion(config)
+    t = r.time_s[r.time_s > tau]
+    ramp = config.sim.ramp_s
+    s = np.clip((t - tau) / ramp, 0.0, 1.0)
+    late = tip.heave(t - tau) * s ** 3 * (10.0 - 15.0 * s + 6.0 * s * s)  # ramp at t - tau
+    x_d = r.series["piston_reference_m"][r.time_s > tau]
+    np.testing.assert_allclose(x_d, -0.5 * late, atol=1e-9)
+
+
 def test_sim_reference_is_the_highpass_filtered_tip_heave():
     """The plant's MRU filter against scipy's Butterworth high-pass on the recorded tip heave
     (lsim at the 20 Hz output rate, linear interpolation: error O(h^2))."""

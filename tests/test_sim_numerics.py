@@ -8,7 +8,7 @@ import pytest
 from hcctrl.controller import ControllerGains
 from hcctrl.tip_motion import TipMotion
 from sim import run_simulation
-from sim.excitation import hermite_midpoint, ramp
+from sim.excitation import hermite_at, hermite_midpoint, ramp
 
 GAINS = ControllerGains(kp=0.082)
 
@@ -64,14 +64,19 @@ def test_tip_channel_matches_the_component_sum(baseline):
     assert np.max(np.abs(r.series["tip_velocity_m_s"][w] - tip.velocity(r.time_s[w]))) < 1e-9
 
 
-def test_hermite_midpoint_exact_for_quintics():
-    """The quintic Hermite midpoint reproduces a degree-5 polynomial exactly."""
+@pytest.mark.parametrize("s", [0.0, 0.13, 0.5, 0.77, 1.0])
+def test_hermite_interpolant_exact_for_quintics(s):
+    """The quintic Hermite interpolant of (z, z', z'') at both ends of a step reproduces a
+    degree-5 polynomial and its first two derivatives anywhere in the step (the midpoint of
+    the tip motion, the delay line between steps)."""
     c = np.array([0.3, -1.2, 0.7, 2.0, -0.4, 0.9])
     f = np.polynomial.Polynomial(c)
     h = 0.37
-    z, v, a = hermite_midpoint(h, (f(0), f.deriv()(0), f.deriv(2)(0)),
-                               (f(h), f.deriv()(h), f.deriv(2)(h)))
-    assert (z, v, a) == pytest.approx((f(h / 2), f.deriv()(h / 2), f.deriv(2)(h / 2)), rel=1e-12)
+    ends = (f(0), f.deriv()(0), f.deriv(2)(0)), (f(h), f.deriv()(h), f.deriv(2)(h))
+    exact = (f(s * h), f.deriv()(s * h), f.deriv(2)(s * h))
+    assert hermite_at(h, s, *ends) == pytest.approx(exact, rel=1e-12, abs=1e-12)
+    if s == 0.5:
+        assert hermite_midpoint(h, *ends) == pytest.approx(exact, rel=1e-12)
 
 
 def test_ramp_is_smooth_and_monotone():

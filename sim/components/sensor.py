@@ -3,8 +3,12 @@
 z_meas(t) = H_hp[z_tip](t - tau) + n(t): the true heave a transport delay tau late, through the
 MRU's heave filter, plus the measurement noise.
 
-* **Delay**: the integrators evaluate the tip motion at t - tau (:mod:`sim.integrate`) and pass
-  it in.
+* **Delay**: a transport delay of the tip motion. The fixed-step loop keeps the (unramped) tip
+  motion of the last steps in a delay line (:func:`delay_line`, :func:`push`) and reads it tau
+  late at each step's end (:func:`delayed`: the stored motion when tau is a whole number of
+  steps, else the quintic Hermite interpolant of the two steps around t - tau); the midpoints
+  are the Hermite midpoints of the delayed step ends, as for the undelayed tip. The reference
+  path evaluates the tip motion at t - tau directly.
 * **Heave filter**: the second-order Butterworth high-pass H_hp = s^2/(s^2 + sqrt(2) w_c s +
   w_c^2) that suppresses the drift of the MRU's double integration of the acceleration. It is
   realised with the states (w, w') of w = u/(s^2 + a1 s + a0), u the delayed heave, so that
@@ -29,8 +33,16 @@ from numba import njit
 from scipy.interpolate import CubicSpline
 
 from hcctrl.config import SensorConfig
-from sim.excitation import sampled_at
+from sim.excitation import (
+    Kinematics,
+    hermite_at,
+    motion_at,
+    next_piece_index,
+    piece_index,
+    spline_piece,
+)
 
+WHOLE_STEP_TOLERANCE = 1e-9  # a delay within this many steps of a whole number is one
 SQRT2 = math.sqrt(2.0)
 
 
@@ -75,12 +87,71 @@ def measurement_noise(sensor: SensorConfig, duration_s: float) -> MeasurementNoi
 
 
 @njit(cache=True)
-def noise_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> tuple[float, float, float]:
+def noise_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> Kinematics:
     """Measurement noise n, n', n'' at ``t`` from its spline (:meth:`MeasurementNoise.compiled`;
     zeros without a noise realisation)."""
     if breaks.size == 0:
         return 0.0, 0.0, 0.0
-    return sampled_at(t, breaks, coef)
+    return spline_piece(t, breaks, coef, piece_index(t, breaks))
+
+
+@njit(cache=True)
+def noise_along(t: float, breaks: np.ndarray, coef: np.ndarray,
+                piece: int) -> tuple[Kinematics, int]:
+    """:func:`noise_at` along a run: ``t`` at or after the time that gave ``piece`` (0 to
+    start); returns the noise and the spline piece holding ``t``, to pass back."""
+    if breaks.size == 0:
+        return (0.0, 0.0, 0.0), 0
+    piece = next_piece_index(t, breaks, piece)
+    return spline_piece(t, breaks, coef, piece), piece
+
+
+@njit(cache=True)
+def delay_steps(delay_s: float, dt: float) -> tuple[int, float]:
+    """The delay in steps, ``delay_s`` = (k + phi) dt with k whole and 0 <= phi < 1 (phi = 0
+    within :data:`WHOLE_STEP_TOLERANCE` of a whole number of steps)."""
+    lag = delay_s / dt
+    k = math.floor(lag + WHOLE_STEP_TOLERANCE)
+    phi = lag - k
+    return int(k), (0.0 if phi < WHOLE_STEP_TOLERANCE else phi)
+
+
+@njit(cache=True)
+def delay_line(source: tuple, dt: float, delay_s: float) -> np.ndarray:
+    """The delay line of the tip motion for steps of ``dt`` and a delay ``delay_s``: a ring of
+    (z, z', z'') at the steps (a power of two of them, indexed by the step's low bits), filled
+    with the unramped motion at the steps t <= 0 (before the run: the ramp-in multiplies it by
+    0, yet the delayed reading needs it finite)."""
+    size = 4
+    while size < delay_s / dt + 3.0:
+        size *= 2
+    ring = np.empty((size, 3))
+    for step in range(1 - size, 1):
+        push(ring, step, motion_at(step * dt, source))
+    return ring
+
+
+@njit(cache=True)
+def push(ring: np.ndarray, step: int, motion: Kinematics) -> None:
+    """Store the unramped tip motion at step number ``step``."""
+    k = step & (ring.shape[0] - 1)
+    ring[k, 0], ring[k, 1], ring[k, 2] = motion
+
+
+@njit(cache=True)
+def delayed(ring: np.ndarray, step: int, lag_steps: int, lag_fraction: float,
+            dt: float) -> Kinematics:
+    """The unramped tip motion at (``step`` - ``lag_steps`` - ``lag_fraction``) dt from the
+    delay line (:func:`delay_steps`; the steps up to ``step`` pushed): the stored motion at a
+    whole-step delay, else the quintic Hermite interpolant of the two steps around it."""
+    mask = ring.shape[0] - 1
+    node = step - lag_steps
+    if lag_fraction == 0.0:
+        k = node & mask
+        return ring[k, 0], ring[k, 1], ring[k, 2]
+    k0, k1 = (node - 1) & mask, node & mask
+    return hermite_at(dt, 1.0 - lag_fraction, (ring[k0, 0], ring[k0, 1], ring[k0, 2]),
+                      (ring[k1, 0], ring[k1, 1], ring[k1, 2]))
 
 
 @njit(cache=True)
@@ -106,12 +177,11 @@ def highpass_heave(omega_c: float, w: float, w_dot: float, u: float, u_dot: floa
 
 
 @njit(cache=True, inline="always")
-def measured_heave(x: np.record, p: np.record, delayed: tuple[float, float, float],
-                   noise: tuple[float, float, float],
-                   dx: np.record) -> tuple[float, float, float]:
-    """The MRU's heave z_meas and its first two derivatives from the delayed tip motion and
-    the noise (n, n', n''); writes the heave filter's state rates."""
-    z, v, a = delayed
+def measured_heave(x: np.record, p: np.record, late: Kinematics, noise: Kinematics,
+                   dx: np.record) -> Kinematics:
+    """The MRU's heave z_meas and its first two derivatives from the tip motion tau late
+    (``late``) and the noise (n, n', n''); writes the heave filter's state rates."""
+    z, v, a = late
     omega_c = p.highpass_omega_rad_s
     if omega_c > 0.0:
         z, v, a = highpass_heave(omega_c, x.w_hp, x.w_hp_dot, z, v, a)

@@ -54,6 +54,8 @@ def orifice_flow(gain_opening: float, dp: float, dp_tr: float) -> float:
     dp_tr : float
         Laminar-turbulent transition pressure [Pa].
     """
+    if gain_opening == 0.0:  # a closed edge: no flow, and no square roots to take
+        return 0.0
     return gain_opening * orifice_shape(dp, dp_tr)
 
 
