@@ -5,8 +5,8 @@ Adding an event kind is a change here (the kind, its code and its description, a
 event its line in :func:`detect`), or in :mod:`sim.run` (the run ends early) or
 :mod:`sim.metrics` (judged after the run) for the others. The compiled detector reads the
 plant's state and signals by name (:mod:`sim.layout`) and keeps its memory of the conditions
-in a record of :data:`DETECTOR_FLAGS`; the codes are an ``IntEnum`` (one compiled type for
-all kinds).
+in a record of :data:`DETECTOR_FLAGS`, per kind (indexed by the ``IntEnum`` of the codes), and
+records an event on a condition's rising edge.
 """
 
 from __future__ import annotations
@@ -16,9 +16,9 @@ from enum import IntEnum
 from typing import Callable
 
 import numpy as np
-from numba import njit
 
 from hcctrl.units import PA_PER_BAR
+from sim.compiled import jit_entry, jit_internal
 from sim.records import Layout, count, real, switch, table
 
 
@@ -128,20 +128,18 @@ def suppressed_events(time_s: float, code: int, count: int) -> Event:
 
 EVENT_CAPACITY = 10000  # events recorded per run (further ones are counted as suppressed)
 
-# what the detector remembers between steps: the conditions it reports on their transitions
-DETECTOR_FLAGS = Layout("detector flag", (
-    switch("slack", "the cable is slack"),
+# The detector's record: per plant-event kind (indexed by PlantEvent) the condition at this
+# step and at the last one, the value and the time an event would quote; and the snap-load
+# peak it tracks after a re-tensioning
+_KINDS = len(PLANT_EVENT_KINDS)
+DETECTOR_FLAGS = Layout("detector field", (
+    table("now", "per kind: 1 while the condition holds at this step", "u1", _KINDS),
+    table("before", "per kind: 1 while it held at the last step", "u1", _KINDS),
+    table("value", "per kind: the number an event quotes", "f8", _KINDS),
+    table("time_s", "per kind: the time an event would have [s]", "f8", _KINDS),
     switch("retension_pending", "tracking the snap-load peak after a re-tensioning"),
     real("retension_peak_N", "highest cable force since the re-tensioning"),
     real("retension_time_s", "when the peak occurred"),
-    switch("end_stop", "the piston is beyond a stroke limit"),
-    real("cavitation_chamber", "chamber held at 0 Pa (1 or 2; 0 = none)"),
-    switch("spool_saturated", "spool or command at its limit"),
-    switch("supply_lost", "the loss of supply has been reported"),
-    switch("balance_valve", "the balance valve holds the load"),
-    switch("relief_valve", "the relief valve is open"),
-    switch("unstable", "cable force above the unstable limit"),
-    switch("fallback", "the fallback to passive compensation has been reported"),
 ))
 
 
@@ -177,55 +175,53 @@ def append(log: np.ndarray, t: float, code: PlantEvent, value: float = 0.0) -> N
     log["count"] = n + 1
 
 
-@njit(cache=True, inline="always")
-def emit(log: np.record, t: float, code: PlantEvent, value: float, interval_s: float) -> None:
+@jit_internal
+def emit(log: np.record, t: float, code: int, value: float, interval_s: float) -> None:
     """Record an event unless rate-limited (``interval_s`` since the last of its kind) or the
-    log is full; a dropped event is counted in ``log.suppressed``. Inlined where it is used:
-    its ``PlantEvent`` argument never reaches a cached signature (whose pickle would name
-    the class)."""
+    log is full; a dropped event is counted in ``log.suppressed``."""
     n = log.count
     if n >= log.time_s.size or t - log.last_s[code] < interval_s:
         log.suppressed[code] += 1
         return
     log.last_s[code] = t
     log.time_s[n] = t
-    log.code[n] = code.value
+    log.code[n] = code
     log.value[n] = value
     log.count = n + 1
 
 
-@njit(cache=True)
+@jit_internal
 def detect(t: float, x: np.record, sig: np.record, p: np.record, flags: np.record,
            log: np.record) -> None:
-    """Event detection on condition transitions at time ``t``."""
-    interval = p.event_interval_s
+    """The plant's events at time ``t``: every condition of :class:`PlantEvent` is evaluated,
+    and one that holds now and did not at the last step is recorded (a rising edge)."""
+    now, value, when = flags.now, flags.value, flags.time_s
+    for code in range(now.size):
+        now[code] = False
+        when[code] = t
     f_c = sig.cable_force_N
     slack = f_c <= 0.0
-    if flags.retension_pending:  # tracking the snap-load peak after a re-tensioning
+    now[PlantEvent.SLACK] = slack
+    value[PlantEvent.SLACK] = 0.0
+    # the snap-load peak after a re-tensioning: reported (at the peak) once the force falls
+    if flags.retension_pending:
         if f_c >= flags.retension_peak_N and not slack:
             flags.retension_peak_N = f_c
         else:
-            emit(log, flags.retension_time_s, PlantEvent.RETENSION, flags.retension_peak_N,
-                 interval)
+            now[PlantEvent.RETENSION] = True
+            value[PlantEvent.RETENSION] = flags.retension_peak_N
+            when[PlantEvent.RETENSION] = flags.retension_time_s
             flags.retension_pending = False
-    if slack and not flags.slack:
-        emit(log, t, PlantEvent.SLACK, 0.0, interval)
-    elif not slack and flags.slack:
+    if not slack and flags.before[PlantEvent.SLACK]:
         flags.retension_pending = True
         flags.retension_peak_N = f_c
         flags.retension_time_s = t
-    flags.slack = slack
-
-    stop = sig.end_stop_contact > 0.0
-    if stop and not flags.end_stop:
-        emit(log, t, PlantEvent.END_STOP, x.x_p, interval)
-    flags.end_stop = stop
-
+    now[PlantEvent.END_STOP] = sig.end_stop_contact > 0.0
+    value[PlantEvent.END_STOP] = x.x_p
     if p.active_enabled:
-        fallback = x.bypass_opening > 0.0
-        if fallback and not flags.fallback:
-            emit(log, t, PlantEvent.FALLBACK_PASSIVE, x.p_s, interval)
-            flags.fallback = True
+        fallback = x.bypass_opening > 0.0  # the bypass opens and stays open
+        now[PlantEvent.FALLBACK_PASSIVE] = fallback or flags.before[PlantEvent.FALLBACK_PASSIVE]
+        value[PlantEvent.FALLBACK_PASSIVE] = x.p_s
         # once the fallback bypass is open, its make-up holds a chamber at tank pressure
         # (refilled from tank, not cavitating)
         chamber = 0.0
@@ -233,44 +229,28 @@ def detect(t: float, x: np.record, sig: np.record, p: np.record, flags: np.recor
             chamber = 1.0
         elif not fallback and x.p_a2 <= 0.0:
             chamber = 2.0
-        if chamber > 0.0 and flags.cavitation_chamber == 0.0:
-            emit(log, t, PlantEvent.CAVITATION, chamber, interval)
-        flags.cavitation_chamber = chamber
-
-        saturated = sig.spool_saturated > 0.0
-        if saturated and not flags.spool_saturated:
-            emit(log, t, PlantEvent.SPOOL_SATURATION, sig.spool_position_m, interval)
-        flags.spool_saturated = saturated
-
-        if t >= p.loss_time_s and not flags.supply_lost:
-            emit(log, t, PlantEvent.SUPPLY_LOSS, x.p_s, interval)
-            flags.supply_lost = True
-
-        hold = sig.balance_valve_holding > 0.0
-        if hold and not flags.balance_valve:
-            emit(log, t, PlantEvent.BALANCE_VALVE, x.p_a1, interval)
-        flags.balance_valve = hold
-
-        relief = sig.relief_flow_m3_s > 0.0
-        if relief and not flags.relief_valve:
-            emit(log, t, PlantEvent.RELIEF_VALVE, x.p_s, interval)
-        flags.relief_valve = relief
-
-    unstable = f_c > p.unstable_force_N
-    if unstable and not flags.unstable:
-        emit(log, t, PlantEvent.UNSTABLE, f_c, interval)
-    flags.unstable = unstable
+        now[PlantEvent.CAVITATION] = chamber > 0.0
+        value[PlantEvent.CAVITATION] = chamber
+        now[PlantEvent.SPOOL_SATURATION] = sig.spool_saturated > 0.0
+        value[PlantEvent.SPOOL_SATURATION] = sig.spool_position_m
+        now[PlantEvent.SUPPLY_LOSS] = t >= p.loss_time_s
+        value[PlantEvent.SUPPLY_LOSS] = x.p_s
+        now[PlantEvent.BALANCE_VALVE] = sig.balance_valve_holding > 0.0
+        value[PlantEvent.BALANCE_VALVE] = x.p_a1
+        now[PlantEvent.RELIEF_VALVE] = sig.relief_flow_m3_s > 0.0
+        value[PlantEvent.RELIEF_VALVE] = x.p_s
+    now[PlantEvent.UNSTABLE] = f_c > p.unstable_force_N
+    value[PlantEvent.UNSTABLE] = f_c
+    interval = p.event_interval_s
+    for code in range(now.size):
+        if now[code] and not flags.before[code]:
+            emit(log, when[code], code, value[code], interval)
+        flags.before[code] = now[code]
 
 
-@njit(cache=True)
+@jit_entry
 def detect_at(t: float, x: np.ndarray, sig: np.ndarray, p: np.ndarray, flags: np.ndarray,
               log: np.ndarray) -> None:
     """:func:`detect` called from Python, each record as an array of one (the dispatcher
     types those from a cached key; a record scalar costs microseconds per argument)."""
     detect(t, x[0], sig[0], p[0], flags[0], log[0])
-
-
-@njit(cache=True)
-def non_finite(log: np.record, t: float, p: np.record) -> None:
-    """Record that the state became NaN or infinite at ``t`` (the run stops)."""
-    emit(log, t, PlantEvent.NON_FINITE, 0.0, p.event_interval_s)

@@ -18,9 +18,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from hcctrl.tip_motion import TipMotion
+from sim.compiled import jit_entry, jit_inline, jit_internal, jit_vectorised
 
 Kinematics = tuple[float, float, float]  # (z [m], z' [m/s], z'' [m/s^2])
 RESYNC_STEPS = 4096  # phasor recurrence re-anchored to exact cos/sin this often
@@ -74,7 +74,7 @@ def excitation(tip: TipMotion, ramp_s: float) -> Excitation:
                       np.zeros((4, 0)), float(ramp_s))
 
 
-@njit(cache=True)
+@jit_entry
 def ramp(t: float, ramp_s: float) -> tuple[float, float, float]:
     """Quintic smoothstep r(t) = 10 s^3 - 15 s^4 + 6 s^5, s = t / T_r, and r', r''."""
     if ramp_s <= 0.0 or t >= ramp_s:
@@ -88,7 +88,7 @@ def ramp(t: float, ramp_s: float) -> tuple[float, float, float]:
     return r, dr, ddr
 
 
-@njit(cache=True)
+@jit_internal
 def apply_ramp(t: float, ramp_s: float, motion: Kinematics) -> Kinematics:
     """Ramped kinematics of r(t) z(t): (r z, r v + r' z, r a + 2 r' v + r'' z)."""
     z, v, a = motion
@@ -96,7 +96,7 @@ def apply_ramp(t: float, ramp_s: float, motion: Kinematics) -> Kinematics:
     return r * z, r * v + dr * z, r * a + 2.0 * dr * v + ddr * z
 
 
-@njit(cache=True)
+@jit_internal
 def harmonic_at(t: float, omega: np.ndarray, amp: np.ndarray,
                 phase: np.ndarray) -> tuple[float, float, float]:
     """Unramped z, z', z'' of the component sum at ``t`` (direct evaluation)."""
@@ -112,7 +112,7 @@ def harmonic_at(t: float, omega: np.ndarray, amp: np.ndarray,
     return z, v, a
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
+@jit_vectorised
 def phasor_sum(re: np.ndarray, im: np.ndarray, omega: np.ndarray,
                omega2: np.ndarray) -> Kinematics:
     """z, z', z'' of the component sum from the components' phasors a_n e^{i(w_n t + phi_n)}
@@ -129,7 +129,7 @@ def phasor_sum(re: np.ndarray, im: np.ndarray, omega: np.ndarray,
     return z, v, a
 
 
-@njit(cache=True)
+@jit_internal
 def spline_piece(t: float, breaks: np.ndarray, coef: np.ndarray, i: int) -> Kinematics:
     """Unramped z, z', z'' of piece ``i`` of the cubic spline at ``t``, ``t`` held to the
     spline's span (the end values outside)."""
@@ -142,7 +142,7 @@ def spline_piece(t: float, breaks: np.ndarray, coef: np.ndarray, i: int) -> Kine
     return z, v, a
 
 
-@njit(cache=True)
+@jit_internal
 def piece_index(t: float, breaks: np.ndarray) -> int:
     """The spline piece i holding ``t``, breaks[i] <= t < breaks[i + 1] (the first or the last
     piece outside the span), by bisection."""
@@ -158,7 +158,7 @@ def piece_index(t: float, breaks: np.ndarray) -> int:
     return i
 
 
-@njit(cache=True)
+@jit_internal
 def next_piece_index(t: float, breaks: np.ndarray, i: int) -> int:
     """:func:`piece_index` for a time ``t`` at or after the one that gave piece ``i``: a walk
     forward, amortised O(1) along a run."""
@@ -168,13 +168,13 @@ def next_piece_index(t: float, breaks: np.ndarray, i: int) -> int:
     return i
 
 
-@njit(cache=True)
+@jit_internal
 def sampled_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> Kinematics:
     """Unramped z, z', z'' of the cubic spline at ``t`` (held at the end values outside)."""
     return spline_piece(t, breaks, coef, piece_index(t, breaks))
 
 
-@njit(cache=True)
+@jit_entry
 def motion_at(t: float, source: tuple) -> Kinematics:
     """Unramped crane-tip heave [m], velocity [m/s] and acceleration [m/s^2] at ``t`` of the
     tip motion ``source`` (:meth:`Excitation.compiled`), evaluated directly."""
@@ -184,47 +184,44 @@ def motion_at(t: float, source: tuple) -> Kinematics:
     return sampled_at(t, breaks, coef)
 
 
-@njit(cache=True)
+@jit_entry
 def tip_at(t: float, source: tuple) -> Kinematics:
     """The crane-tip motion of :func:`motion_at` with the ramp-in applied."""
     return apply_ramp(t, source[6], motion_at(t, source))
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def hermite_at(h: float, s: float, start: Kinematics, end: Kinematics) -> Kinematics:
     """z, z', z'' at the fraction ``s`` (0..1) of a step of length ``h`` from the quintic
     Hermite interpolant of (z, z', z'') at both ends; error O(h^6 z^(6)) in z, O(h^4 z^(6))
     in z''. Inlined where it is used, so that a constant ``s`` folds the basis."""
     z0, v0, a0 = start
     z1, v1, a1 = end
-    s2, s3 = s * s, s * s * s
-    s4, s5 = s3 * s, s3 * s2
-    # the basis of z0, h v0, h^2 a0, h^2 a1, h v1, z1 and its first two derivatives in s
-    b = (1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5, s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5,
-         0.5 * (s2 - 3.0 * s3 + 3.0 * s4 - s5), 0.5 * s3 - s4 + 0.5 * s5,
-         -4.0 * s3 + 7.0 * s4 - 3.0 * s5, 10.0 * s3 - 15.0 * s4 + 6.0 * s5)
-    d = (-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
-         s - 4.5 * s2 + 6.0 * s3 - 2.5 * s4, 1.5 * s2 - 4.0 * s3 + 2.5 * s4,
-         -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 30.0 * s2 - 60.0 * s3 + 30.0 * s4)
-    dd = (-60.0 * s + 180.0 * s2 - 120.0 * s3, -36.0 * s + 96.0 * s2 - 60.0 * s3,
-          1.0 - 9.0 * s + 18.0 * s2 - 10.0 * s3, 3.0 * s - 12.0 * s2 + 10.0 * s3,
-          -24.0 * s + 84.0 * s2 - 60.0 * s3, 60.0 * s - 180.0 * s2 + 120.0 * s3)
-    w = (z0, h * v0, h * h * a0, h * h * a1, h * v1, z1)
-    z = v = a = 0.0
-    for k in range(6):
-        z += b[k] * w[k]
-        v += d[k] * w[k]
-        a += dd[k] * w[k]
+    s2 = s * s
+    s3 = s2 * s
+    # the basis of (z0, h v0, h^2 a0, h^2 a1, h v1, z1), its first and second derivative in s
+    w0, w1, w2, w3, w4, w5 = z0, h * v0, h * h * a0, h * h * a1, h * v1, z1
+    z = (w0 + s * (w1 + s * 0.5 * w2)
+         + s3 * ((-10.0 + s * (15.0 - 6.0 * s)) * w0 + (-6.0 + s * (8.0 - 3.0 * s)) * w1
+                 + (-1.5 + s * (1.5 - 0.5 * s)) * w2 + (0.5 + s * (-1.0 + 0.5 * s)) * w3
+                 + (-4.0 + s * (7.0 - 3.0 * s)) * w4 + (10.0 + s * (-15.0 + 6.0 * s)) * w5))
+    v = (w1 + s * w2
+         + s2 * ((-30.0 + s * (60.0 - 30.0 * s)) * w0 + (-18.0 + s * (32.0 - 15.0 * s)) * w1
+                 + (-4.5 + s * (6.0 - 2.5 * s)) * w2 + (1.5 + s * (-4.0 + 2.5 * s)) * w3
+                 + (-12.0 + s * (28.0 - 15.0 * s)) * w4 + (30.0 + s * (-60.0 + 30.0 * s)) * w5))
+    a = (w2 + s * ((-60.0 + s * (180.0 - 120.0 * s)) * w0 + (-36.0 + s * (96.0 - 60.0 * s)) * w1
+                   + (-9.0 + s * (18.0 - 10.0 * s)) * w2 + (3.0 + s * (-12.0 + 10.0 * s)) * w3
+                   + (-24.0 + s * (84.0 - 60.0 * s)) * w4 + (60.0 + s * (-180.0 + 120.0 * s)) * w5))
     return z, v / h, a / (h * h)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def hermite_midpoint(h: float, start: Kinematics, end: Kinematics) -> Kinematics:
     """:func:`hermite_at` at the midpoint of the step."""
     return hermite_at(h, 0.5, start, end)
 
 
-@njit(cache=True)
+@jit_internal
 def resync_due(step: int) -> bool:
     """Whether step number ``step`` takes exact phasors (:func:`exact_phasors`) instead of a
     rotation: every :data:`RESYNC_STEPS` steps, so that the recurrence's rounding does not
@@ -232,13 +229,17 @@ def resync_due(step: int) -> bool:
     return step % RESYNC_STEPS == 0
 
 
-@njit(cache=True)
-def start_phasors(amp: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The phasors a_n e^{i phi_n} at t = 0 (real and imaginary parts)."""
-    return amp * np.cos(phase), amp * np.sin(phase)
+def wave_phasors(source: Excitation, dt: float) -> tuple[np.ndarray, ...]:
+    """What the fixed-step loop advances of the harmonic components for steps of ``dt``:
+    the phasors a_n e^{i phi_n} at t = 0 (real, imaginary part), their rotation per step
+    e^{i w_n dt} (cos, sin) and w_n^2 (computed here, not in compiled code: array expressions
+    are slow to compile)."""
+    omega, amp, phase = source.omega_rad_s, source.amplitude_m, source.phase_rad
+    return (amp * np.cos(phase), amp * np.sin(phase), np.cos(omega * dt), np.sin(omega * dt),
+            omega * omega)
 
 
-@njit(cache=True, fastmath={"reassoc", "contract"})
+@jit_vectorised
 def rotate_phasors(re: np.ndarray, im: np.ndarray, cos_step: np.ndarray, sin_step: np.ndarray,
                    omega: np.ndarray, omega2: np.ndarray) -> Kinematics:
     """Advance the phasors (in place) by one step, a rotation by e^{i w_n dt} (``cos_step``,
@@ -258,7 +259,7 @@ def rotate_phasors(re: np.ndarray, im: np.ndarray, cos_step: np.ndarray, sin_ste
     return z, v, a
 
 
-@njit(cache=True)
+@jit_internal
 def exact_phasors(t: float, re: np.ndarray, im: np.ndarray, amp: np.ndarray, omega: np.ndarray,
                   phase: np.ndarray) -> None:
     """The phasors at ``t`` from the exact cos and sin (in place)."""

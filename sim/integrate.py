@@ -22,9 +22,9 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 from scipy.integrate import solve_ivp
 
+from sim.compiled import jit_entry, jit_inline, jit_internal
 from sim.components.sensor import (
     MeasurementNoise,
     delay_line,
@@ -41,7 +41,6 @@ from sim.events import (
     detect,
     detect_at,
     event_log,
-    non_finite,
     recorded,
 )
 from sim.excitation import (
@@ -54,8 +53,8 @@ from sim.excitation import (
     resync_due,
     rotate_phasors,
     sampled_at,
-    start_phasors,
     tip_at,
+    wave_phasors,
 )
 from sim.layout import (
     CHANNEL_SOURCE_INDEX,
@@ -107,7 +106,7 @@ def _raw_run(output: np.ndarray, final_state: np.ndarray, final_time_s: float, s
                   event_value=values, suppressed=log["suppressed"][0].copy(), step_s=step_s)
 
 
-@njit(cache=True)
+@jit_entry
 def record(row: np.ndarray, states: np.ndarray, signals: np.ndarray,
            sources: np.ndarray) -> None:
     """One output row: channel j is element ``sources[j]`` of [state floats, signal floats]
@@ -118,7 +117,7 @@ def record(row: np.ndarray, states: np.ndarray, signals: np.ndarray,
         row[j] = states[k] if k < n_states else signals[k - n_states]
 
 
-@njit(cache=True)
+@jit_internal
 def _all_finite(x: np.ndarray) -> bool:
     for i in range(x.size):
         if not math.isfinite(x[i]):
@@ -145,7 +144,7 @@ def state_bank(x0: np.ndarray) -> StateBank:
     return StateBank(records, records.view(np.float64).reshape(6, len(STATES)))
 
 
-@njit(cache=True)
+@jit_inline
 def rk4_step(t: float, dt: float, records: np.ndarray, floats: np.ndarray, p: np.record,
              tension: np.record, mid: tuple, end: tuple, sig: np.record) -> None:
     """One classical RK4 step of a :class:`StateBank`'s state from ``t``, in place.
@@ -171,18 +170,20 @@ def rk4_step(t: float, dt: float, records: np.ndarray, floats: np.ndarray, p: np
     clamp_pressures(records[STATE])
 
 
-@njit(cache=True)
+@jit_entry
 def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
                 signal_floats: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
-                source: tuple, noise: tuple, dt: float, n_steps: int, stride: int,
-                sources: np.ndarray, out: np.ndarray, detector_flags: np.ndarray,
-                event_log: np.ndarray) -> tuple[int, bool]:
+                source: tuple, waves: tuple, sensor: tuple, noise: tuple, dt: float,
+                n_steps: int, stride: int, sources: np.ndarray, out: np.ndarray,
+                detector_flags: np.ndarray, event_log: np.ndarray) -> tuple[int, bool]:
     """RK4 over ``n_steps`` steps of ``dt`` from the state of a :class:`StateBank`
     (``records``, ``floats``; advanced in place); returns (steps done, completed).
     ``params``, ``tension_gains``, ``detector_flags`` and ``event_log`` are one record each
     (shape (1,)); ``source`` and ``noise`` are the tip motion and the sensor noise in their
     compiled form (:meth:`sim.excitation.Excitation.compiled`,
-    :meth:`MeasurementNoise.compiled`).
+    :meth:`MeasurementNoise.compiled`), ``waves`` their phasors
+    (:func:`sim.excitation.wave_phasors`), ``sensor`` the delay line and the delay in steps
+    (:func:`sim.components.sensor.delay_line`, :func:`~sim.components.sensor.delay_steps`).
 
     Per step: the tip motion at the step's end and midpoint (the rotated phasors and their
     quintic Hermite midpoint, or the replayed record's spline); the motion sensor's inputs,
@@ -194,15 +195,11 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
     x, xv = records[STATE], floats[STATE]
     sig, sv = signals[0], signal_floats[0]  # the signals at each step's start
     harmonic, omega, amp, phase, breaks, coef, ramp_s = source
+    re, im, rot_c, rot_s, omega2 = waves  # the phasors a_n e^{i(w_n t + phi_n)}
+    ring, lag_steps, lag_fraction = sensor
     noise_breaks, noise_coef = noise
     tau = p.sensor_delay_s
     sensed = tau > 0.0
-    # the harmonic components' phasors a_n e^{i(w_n t + phi_n)} and their rotation per step
-    re, im = start_phasors(amp, phase)
-    rot_c, rot_s = np.cos(omega * dt), np.sin(omega * dt)
-    omega2 = omega * omega
-    ring = delay_line(source, dt, tau)
-    lag_steps, lag_fraction = delay_steps(tau, dt)
     half = 0.5 * dt
     z0 = motion_at(0.0, source)  # unramped tip motion at the step's start
     tip0 = apply_ramp(0.0, ramp_s, z0)
@@ -242,8 +239,7 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
         detect(t, x, sig, p, flags, log)
         rk4_step(t, dt, records, floats, p, tension, (tip_m, sensor_m, noise_m),
                  (tip1, sensor1, noise1), signals[1])
-        if not _all_finite(xv):
-            non_finite(log, t1, p)
+        if not _all_finite(xv):  # the caller records the non_finite event
             return i + 1, False
         z0, tip0, sensor0, noise0 = z1, tip1, sensor1, noise1
     t_end = n_steps * dt
@@ -293,17 +289,20 @@ def integrate_fixed(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
     bank = state_bank(x0)
     signals = np.zeros(2, SIGNALS.dtype)
     log = event_log()
+    source, delay = exc.compiled(), float(params[0]["sensor_delay_s"])
     steps, completed = _fixed_loop(
         bank.records, bank.floats, signals, signals.view(np.float64).reshape(2, len(SIGNALS)),
-        params, tension, exc.compiled(), noise.compiled(), dt, n_steps, stride,
-        CHANNEL_SOURCE_INDEX, out,
-        DETECTOR_FLAGS.zeros(), log)
+        params, tension, source, wave_phasors(exc, dt),
+        (delay_line(source, dt, delay), *delay_steps(delay, dt)), noise.compiled(), dt, n_steps,
+        stride, CHANNEL_SOURCE_INDEX, out, DETECTOR_FLAGS.zeros(), log)
+    if not completed:
+        append(log, steps * dt, PlantEvent.NON_FINITE)
     rows = n_out + 1 if completed else (steps - 1) // stride + 1
     return _raw_run(out[:rows], bank.records[STATE:STATE + 1].copy(), steps * dt, steps,
                     completed, log, dt)
 
 
-@njit(cache=True)
+@jit_entry
 def derivative(t: float, x: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
                source: tuple, noise: tuple, dx: np.ndarray, signals: np.ndarray) -> None:
     """The plant at ``t`` with the true and the delayed tip motion evaluated directly (the

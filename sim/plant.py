@@ -17,8 +17,8 @@ controller acts on the measured heave, the cable on the true one.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from sim.compiled import jit_entry, jit_internal
 from sim.components.controller import control_law
 from sim.components.gas import gas_energy, passive_cylinder
 from sim.components.hydraulics import active_cylinder, oil_energy
@@ -30,7 +30,7 @@ from sim.components.valve import spool
 Kinematics = tuple[float, float, float]  # (z [m], z' [m/s], z'' [m/s^2])
 
 
-@njit(cache=True)
+@jit_entry
 def evaluate(t: float, x: np.record, p: np.record, tension: np.record, tip: Kinematics,
              delayed: Kinematics, noise: Kinematics, dx: np.record, sig: np.record) -> None:
     """Time derivative ``dx`` of the state ``x`` at time ``t`` [SI], and the signals ``sig``.
@@ -68,7 +68,7 @@ def evaluate(t: float, x: np.record, p: np.record, tension: np.record, tip: Kine
     dx.energy_vessel_work = (f_cylinder - rope.force_N) * tip[1]
 
 
-@njit(cache=True)
+@jit_entry
 def stored_energy(t: float, x: np.record, p: np.record, z_tip: float, v_tip: float,
                   out: np.record) -> None:
     """Stored energies [J] (:data:`sim.layout.STORED_ENERGIES`), filled into ``out``.
@@ -105,7 +105,7 @@ def stored_energy(t: float, x: np.record, p: np.record, z_tip: float, v_tip: flo
     out.end_stop_strain = end_stop_energy(x_p, p.half_stroke_m, p.end_stop_stiffness_N_m)
 
 
-@njit(cache=True)
+@jit_internal
 def clamp_pressures(x: np.record) -> None:
     """Pressures never go negative: after a step the integrated pressures are held at 0
     (cavitation is reported by the event detector, not integrated through)."""

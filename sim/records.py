@@ -39,7 +39,8 @@ class Quantity:
     description : str
         What it is, with the thesis symbol and the unit where the name does not say it.
     dtype : str
-        numpy type code: ``"f8"`` (a real), ``"?"`` (a switch), ``"i8"`` (a count).
+        numpy type code: ``"f8"`` (a real), ``"?"`` (a switch), ``"i8"`` (a count), ``"u1"``
+        (a 0/1 flag in a :func:`table`: numba cannot type a bool array nested in a record).
     shape : tuple of int
         () for a scalar, (n,) for a fixed-size array inside the record.
     """
@@ -144,11 +145,11 @@ class Layout:
 
 def compiled_sources_fingerprint(package_dir: Path = PACKAGE_DIR) -> str:
     """SHA-256 over every source file under ``package_dir`` (default: ``sim``) that defines
-    compiled (``@njit``) code."""
+    compiled code (numba's ``njit`` or the decorators of :mod:`sim.compiled`)."""
     digest = hashlib.sha256()
     for path in sorted(package_dir.rglob("*.py")):
         source = path.read_bytes()
-        if b"@njit" in source:
+        if b"njit" in source or b"sim.compiled" in source:
             digest.update(path.relative_to(package_dir).as_posix().encode())
             digest.update(source)
     return "compiled sources " + digest.hexdigest()[:16]

@@ -10,12 +10,12 @@ integral term and the tracked static force of the drift remedy, :mod:`hcctrl.con
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from sim.compiled import jit_entry, jit_inline, jit_internal
 from sim.components.mechanics import Cable, morison_drag
 
 
-@njit(cache=True)
+@jit_internal
 def predicted_heave(z: float, z_dot: float, z_ddot: float,
                     horizon_s: float) -> tuple[float, float]:
     """Heave predicted ``horizon_s`` ahead, z + h z', and its derivative z' + h z'' [m, m/s].
@@ -27,7 +27,7 @@ def predicted_heave(z: float, z_dot: float, z_ddot: float,
     return z + horizon_s * z_dot, z_dot + horizon_s * z_ddot
 
 
-@njit(cache=True)
+@jit_internal
 def piston_reference(tip_heave_m: float, force_error_N: float, integral_shift_m: float,
                      proportional_gain: float) -> float:
     """x_d = -z_tip/2 - int K_I (F_c - F_c0) dt - K_P (F_c - F_c0) [m].
@@ -42,7 +42,7 @@ def piston_reference(tip_heave_m: float, force_error_N: float, integral_shift_m:
     return -0.5 * tip_heave_m - integral_shift_m - proportional_gain * force_error_N
 
 
-@njit(cache=True)
+@jit_internal
 def integral_shift_rate(force_error_N: float, integral_gain: float, integral_shift_m: float,
                         leak_rate_1_s: float) -> float:
     """d/dt of the integral term of :func:`piston_reference` [m/s]: K_I (F_c - F_set) less the
@@ -51,7 +51,7 @@ def integral_shift_rate(force_error_N: float, integral_gain: float, integral_shi
     return integral_gain * force_error_N - leak_rate_1_s * integral_shift_m
 
 
-@njit(cache=True)
+@jit_entry
 def gains_at(length_m: float, tension: np.record) -> tuple[float, float]:
     """(K_I [m/(N s)], K_P [m/N]) at cable length ``length_m`` from a
     :data:`sim.layout.TENSION_GAINS` record: interpolated linearly between the knots,
@@ -75,7 +75,7 @@ def gains_at(length_m: float, tension: np.record) -> tuple[float, float]:
             proportional_gains[j - 1] + w * (proportional_gains[j] - proportional_gains[j - 1]))
 
 
-@njit(cache=True)
+@jit_internal
 def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
                     p: np.record) -> float:
     """The tension feedback's set point [N]: the cable force that carries the load along the
@@ -96,7 +96,7 @@ def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2:
             - (p.load_mass_kg + mu * length) * payout_accel_m_s2)
 
 
-@njit(cache=True)
+@jit_internal
 def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: float,
                   offset_m: float) -> float:
     """x_v = K_p (x_d - x_p) + offset, saturated at +-x_v,max [m] (offset: the velocity
@@ -104,7 +104,7 @@ def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: f
     return min(max(kp * (reference_m - piston_m) + offset_m, -spool_max_m), spool_max_m)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
                 measured: tuple[float, float, float], bypass_opening: float, dx: np.record,
                 sig: np.record) -> float:

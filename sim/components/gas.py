@@ -5,17 +5,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from sim.compiled import jit_entry, jit_inline
 
 
-@njit(cache=True)
+@jit_entry
 def gas_pressure_rate(p_Pa: float, volume_m3: float, volume_rate_m3_s: float,
                       kappa: float) -> float:
     """dp/dt = -kappa p V'/V, (6.15)/(6.16) [Pa/s]."""
     return -kappa * p_Pa * volume_rate_m3_s / volume_m3
 
 
-@njit(cache=True)
+@jit_entry
 def gas_energy(p_Pa: float, volume_m3: float, kappa: float) -> float:
     """Energy stored in the gas [J], a state function of the polytropic model.
 
@@ -27,7 +28,7 @@ def gas_energy(p_Pa: float, volume_m3: float, kappa: float) -> float:
     return p_Pa * volume_m3 * math.log(p_Pa)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def passive_cylinder(x: np.record, p: np.record, dx: np.record, sig: np.record) -> float:
     """The passive cylinder's force on the piston, F = p_P1 A_P1 - p_P2 A_P2 (6.14) [N] (0
     when not fitted); writes the gas pressure rates (6.15)-(6.16) and the gas volume."""

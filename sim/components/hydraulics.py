@@ -8,13 +8,13 @@ two chambers, and books their power flows.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from sim.compiled import jit_inline, jit_internal
 from sim.components.supply import supply
 from sim.components.valve import port_flows
 
 
-@njit(cache=True)
+@jit_internal
 def oil_pressure_rate(p_Pa: float, volume_m3: float, net_inflow_m3_s: float,
                       beta_Pa: float) -> float:
     """dp/dt = beta / V (q_in - V'), (6.25)/(6.26) [Pa/s], with ``net_inflow`` = q_in - V'.
@@ -28,14 +28,14 @@ def oil_pressure_rate(p_Pa: float, volume_m3: float, net_inflow_m3_s: float,
     return rate
 
 
-@njit(cache=True)
+@jit_internal
 def oil_energy(p_Pa: float, volume_m3: float, beta_Pa: float) -> float:
     """Compression energy V p^2 / (2 beta) of an oil volume [J] (gauge pressure, p >= 0)."""
     p = max(p_Pa, 0.0)
     return volume_m3 * p * p / (2.0 * beta_Pa)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def active_cylinder(t: float, x: np.record, p: np.record, x_v: float, bypass_opening: float,
                     dx: np.record, sig: np.record) -> float:
     """The active cylinder's force on the piston, F = p_1 A_1 - p_2 A_2 (6.27) [N] (0 when not

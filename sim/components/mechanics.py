@@ -14,7 +14,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from sim.compiled import jit_entry, jit_inline, jit_internal
 
 
 class Cable(NamedTuple):
@@ -28,13 +29,13 @@ class Cable(NamedTuple):
     force_N: float
 
 
-@njit(cache=True)
+@jit_internal
 def cable_force(stiffness_N_m: float, elongation_m: float) -> float:
     """Tension-only cable F_c = K_c max(dL, 0), (6.2) [N]; slack gives 0."""
     return stiffness_N_m * max(elongation_m, 0.0)
 
 
-@njit(cache=True)
+@jit_internal
 def _ramp(speed: float, ramp: float, t: float) -> tuple[float, float, float]:
     """Distance, speed and acceleration t after rest on a raised-cosine speed ramp."""
     arg = math.pi * t / ramp
@@ -42,7 +43,7 @@ def _ramp(speed: float, ramp: float, t: float) -> tuple[float, float, float]:
             0.5 * speed * math.pi / ramp * math.sin(arg))
 
 
-@njit(cache=True)
+@jit_entry
 def winch_payout(t_s: float, speed_m_s: float, payout_max_m: float,
                  ramp_s: float) -> tuple[float, float, float]:
     """(payout [m], payout speed [m/s], payout acceleration [m/s^2]) at time ``t_s``.
@@ -76,13 +77,13 @@ def winch_payout(t_s: float, speed_m_s: float, payout_max_m: float,
     return sign * speed * (t_s - 0.5 * ramp), speed_m_s, 0.0
 
 
-@njit(cache=True)
+@jit_internal
 def morison_drag(half_rho_cd_a: float, velocity_m_s: float) -> float:
     """Quadratic drag D = 1/2 rho C_d A_p |v| v, (6.5) [N] (opposes the motion when subtracted)."""
     return half_rho_cd_a * abs(velocity_m_s) * velocity_m_s
 
 
-@njit(cache=True)
+@jit_internal
 def end_stop_force(x_m: float, v_m_s: float, half_stroke_m: float, k_N_m: float,
                    c_N_s_m: float) -> tuple[float, float]:
     """Stiff damped contact at the stroke limits +-half_stroke (push only).
@@ -103,14 +104,14 @@ def end_stop_force(x_m: float, v_m_s: float, half_stroke_m: float, k_N_m: float,
     return 0.0, 0.0
 
 
-@njit(cache=True)
+@jit_internal
 def end_stop_energy(x_m: float, half_stroke_m: float, k_N_m: float) -> float:
     """Strain energy stored in an end-stop contact [J]."""
     over = max(x_m - half_stroke_m, 0.0) + max(-half_stroke_m - x_m, 0.0)
     return 0.5 * k_N_m * over * over
 
 
-@njit(cache=True)
+@jit_entry
 def karnopp_friction(v_m_s: float, other_forces_N: float, coulomb_N: float, band_m_s: float,
                      stick_damping_N_s_m: float) -> float:
     """Coulomb friction on the sheave with Karnopp stick-slip (section 6.3) [N].
@@ -133,7 +134,7 @@ def karnopp_friction(v_m_s: float, other_forces_N: float, coulomb_N: float, band
     return -min(max(hold, -coulomb_N), coulomb_N)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
           sig: np.record) -> Cable:
     """The cable (6.2)-(6.3) between the crane tip and the load, paid out by the winch.
@@ -157,7 +158,7 @@ def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
     return Cable(payout, v_w, a_w, length, elongation, f_c)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def sheave(x: np.record, p: np.record, f_c: float, f_passive: float, f_active: float,
            a_tip: float, dx: np.record, sig: np.record) -> float:
     """The sheave (6.6) in the vessel frame, with Karnopp friction and end stops.
@@ -186,7 +187,7 @@ def sheave(x: np.record, p: np.record, f_c: float, f_passive: float, f_active: f
     return f_passive + f_active - viscous + f_friction + f_stop
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def load(x: np.record, p: np.record, f_c: float, length_m: float, dx: np.record) -> None:
     """The load (6.4)-(6.5): cable force, submerged weight and Morison drag; the cable's mass
     lumped with the load, proportional to L."""

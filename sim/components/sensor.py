@@ -29,10 +29,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from scipy.interpolate import CubicSpline
 
 from hcctrl.config import SensorConfig
+from sim.compiled import jit_inline, jit_internal
 from sim.excitation import (
     Kinematics,
     hermite_at,
@@ -86,7 +86,7 @@ def measurement_noise(sensor: SensorConfig, duration_s: float) -> MeasurementNoi
     return MeasurementNoise(np.ascontiguousarray(spline.x), np.ascontiguousarray(spline.c))
 
 
-@njit(cache=True)
+@jit_internal
 def noise_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> Kinematics:
     """Measurement noise n, n', n'' at ``t`` from its spline (:meth:`MeasurementNoise.compiled`;
     zeros without a noise realisation)."""
@@ -95,7 +95,7 @@ def noise_at(t: float, breaks: np.ndarray, coef: np.ndarray) -> Kinematics:
     return spline_piece(t, breaks, coef, piece_index(t, breaks))
 
 
-@njit(cache=True)
+@jit_internal
 def noise_along(t: float, breaks: np.ndarray, coef: np.ndarray,
                 piece: int) -> tuple[Kinematics, int]:
     """:func:`noise_at` along a run: ``t`` at or after the time that gave ``piece`` (0 to
@@ -106,7 +106,6 @@ def noise_along(t: float, breaks: np.ndarray, coef: np.ndarray,
     return spline_piece(t, breaks, coef, piece), piece
 
 
-@njit(cache=True)
 def delay_steps(delay_s: float, dt: float) -> tuple[int, float]:
     """The delay in steps, ``delay_s`` = (k + phi) dt with k whole and 0 <= phi < 1 (phi = 0
     within :data:`WHOLE_STEP_TOLERANCE` of a whole number of steps)."""
@@ -116,29 +115,29 @@ def delay_steps(delay_s: float, dt: float) -> tuple[int, float]:
     return int(k), (0.0 if phi < WHOLE_STEP_TOLERANCE else phi)
 
 
-@njit(cache=True)
 def delay_line(source: tuple, dt: float, delay_s: float) -> np.ndarray:
-    """The delay line of the tip motion for steps of ``dt`` and a delay ``delay_s``: a ring of
-    (z, z', z'') at the steps (a power of two of them, indexed by the step's low bits), filled
-    with the unramped motion at the steps t <= 0 (before the run: the ramp-in multiplies it by
-    0, yet the delayed reading needs it finite)."""
+    """The delay line of the tip motion ``source`` (:meth:`sim.excitation.Excitation.compiled`)
+    for steps of ``dt`` and a delay ``delay_s``: a ring of (z, z', z'') at the steps (a power of
+    two of them, indexed by the step's low bits), filled with the unramped motion at the steps
+    t <= 0 (before the run: the ramp-in multiplies it by 0, yet the delayed reading needs it
+    finite)."""
     size = 4
     while size < delay_s / dt + 3.0:
         size *= 2
     ring = np.empty((size, 3))
     for step in range(1 - size, 1):
-        push(ring, step, motion_at(step * dt, source))
+        ring[step & (size - 1)] = motion_at(step * dt, source)
     return ring
 
 
-@njit(cache=True)
+@jit_internal
 def push(ring: np.ndarray, step: int, motion: Kinematics) -> None:
     """Store the unramped tip motion at step number ``step``."""
     k = step & (ring.shape[0] - 1)
     ring[k, 0], ring[k, 1], ring[k, 2] = motion
 
 
-@njit(cache=True)
+@jit_internal
 def delayed(ring: np.ndarray, step: int, lag_steps: int, lag_fraction: float,
             dt: float) -> Kinematics:
     """The unramped tip motion at (``step`` - ``lag_steps`` - ``lag_fraction``) dt from the
@@ -154,7 +153,7 @@ def delayed(ring: np.ndarray, step: int, lag_steps: int, lag_fraction: float,
                       (ring[k1, 0], ring[k1, 1], ring[k1, 2]))
 
 
-@njit(cache=True)
+@jit_internal
 def highpass_heave(omega_c: float, w: float, w_dot: float, u: float, u_dot: float,
                    u_ddot: float) -> tuple[float, float, float]:
     """Filtered heave y, y', y'' [m, m/s, m/s^2] from the filter states and the input u.
@@ -176,7 +175,7 @@ def highpass_heave(omega_c: float, w: float, w_dot: float, u: float, u_dot: floa
     return y, y_dot, y_ddot
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def measured_heave(x: np.record, p: np.record, late: Kinematics, noise: Kinematics,
                    dx: np.record) -> Kinematics:
     """The MRU's heave z_meas and its first two derivatives from the tip motion tau late

@@ -18,7 +18,8 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from sim.compiled import jit_inline, jit_internal
 
 
 class SupplyFlows(NamedTuple):
@@ -30,7 +31,7 @@ class SupplyFlows(NamedTuple):
     drain_m3_s: float  # the line's drain after a loss of supply
 
 
-@njit(cache=True)
+@jit_internal
 def swashplate_fraction(p_supply_Pa: float, p_reference_Pa: float, gain_per_Pa: float,
                         lost: bool) -> float:
     """Displacement fraction 0..1 from the P controller on supply pressure (swashplate and
@@ -40,20 +41,20 @@ def swashplate_fraction(p_supply_Pa: float, p_reference_Pa: float, gain_per_Pa: 
     return min(max(gain_per_Pa * (p_reference_Pa - p_supply_Pa), 0.0), 1.0)
 
 
-@njit(cache=True)
+@jit_internal
 def relief_flow(p_Pa: float, crack_Pa: float, gain_m3_s_Pa: float) -> float:
     """Relief valve flow to tank, linear above the crack pressure [m^3/s]."""
     return gain_m3_s_Pa * max(p_Pa - crack_Pa, 0.0)
 
 
-@njit(cache=True)
+@jit_internal
 def monitor_tripped(fitted: bool, p_supply_Pa: float, trip_Pa: float, opening: float) -> bool:
     """Supply-pressure monitor: True once p_s < ``trip_Pa``, latched while the bypass is open
     (``opening`` > 0); never True when no fallback is fitted."""
     return fitted and (opening > 0.0 or p_supply_Pa < trip_Pa)
 
 
-@njit(cache=True)
+@jit_internal
 def bypass_opening_rate(tripped: bool, opening: float, opening_time_s: float) -> float:
     """ds/dt of the bypass opening s: (1 - s) / tau after the trip, 0 before [1/s]."""
     if tripped:
@@ -61,7 +62,7 @@ def bypass_opening_rate(tripped: bool, opening: float, opening_time_s: float) ->
     return 0.0
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def supply(t: float, p: np.record, p_s: float) -> SupplyFlows:
     """Pump, relief valve and the loss-of-supply drain at supply pressure ``p_s`` [Pa]."""
     lost = t >= p.loss_time_s
@@ -71,7 +72,7 @@ def supply(t: float, p: np.record, p_s: float) -> SupplyFlows:
     return SupplyFlows(alpha, alpha * p.pump_flow_max_m3_s, q_relief, q_drain)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def fault_reaction(x: np.record, p: np.record, dx: np.record) -> float:
     """The bypass opening s (0..1) after the supply monitor (module docstring); writes ds/dt."""
     bypass = min(max(x.bypass_opening, 0.0), 1.0)

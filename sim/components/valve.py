@@ -19,7 +19,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from sim.compiled import jit_entry, jit_inline, jit_internal
 
 
 class PortFlows(NamedTuple):
@@ -35,13 +36,13 @@ class PortFlows(NamedTuple):
     holding: bool  # the balance valve blocks an outflow the servo valve asks for
 
 
-@njit(cache=True)
+@jit_entry
 def orifice_shape(dp: float, dp_tr: float) -> float:
     """Pressure dependence of the regularised orifice flow, ~ sign(dp) sqrt(|dp|) [sqrt(Pa)]."""
     return dp / math.sqrt(math.sqrt(dp * dp + dp_tr * dp_tr))
 
 
-@njit(cache=True)
+@jit_internal
 def orifice_flow(gain_opening: float, dp: float, dp_tr: float) -> float:
     """Flow through one metering edge [m^3/s], positive in the direction of the drop ``dp``.
 
@@ -59,7 +60,7 @@ def orifice_flow(gain_opening: float, dp: float, dp_tr: float) -> float:
     return gain_opening * orifice_shape(dp, dp_tr)
 
 
-@njit(cache=True)
+@jit_internal
 def chamber_port_flow(gain_opening: float, p_node: float, p_chamber: float, dp_tr: float,
                       balance: bool, crack_Pa: float) -> tuple[float, float, float]:
     """Flow from a valve node into a cylinder chamber, optionally through a balance valve.
@@ -86,7 +87,7 @@ def chamber_port_flow(gain_opening: float, p_node: float, p_chamber: float, dp_t
     return q, dp_edge * q, (dp - dp_edge) * q
 
 
-@njit(cache=True)
+@jit_internal
 def balance_valve_holding(gain_opening: float, p_node: float, p_chamber: float,
                           crack_Pa: float) -> bool:
     """True when the balance valve blocks an outflow the servo valve asks for."""
@@ -94,7 +95,7 @@ def balance_valve_holding(gain_opening: float, p_node: float, p_chamber: float,
     return gain_opening > 0.0 and dp < 0.0 and dp + crack_Pa > 0.0
 
 
-@njit(cache=True)
+@jit_internal
 def spool_acceleration(omega_s: float, zeta_s: float, command_m: float, spool_m: float,
                        spool_velocity_m_s: float) -> float:
     """Second-order spool dynamics x_v'' = w_s^2 (x_v,cmd - x_v) - 2 zeta_s w_s x_v' [m/s^2].
@@ -107,7 +108,7 @@ def spool_acceleration(omega_s: float, zeta_s: float, command_m: float, spool_m:
             - 2.0 * zeta_s * omega_s * spool_velocity_m_s)
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def spool(x: np.record, p: np.record, command_m: float, dx: np.record,
           sig: np.record) -> float:
     """The spool position x_v the flow sees [m]: the command itself, or with spool dynamics
@@ -127,7 +128,7 @@ def spool(x: np.record, p: np.record, command_m: float, dx: np.record,
     return x_v
 
 
-@njit(cache=True, inline="always")
+@jit_inline
 def port_flows(p: np.record, x_v: float, bypass_opening: float, p_s: float, p_a1: float,
                p_a2: float) -> PortFlows:
     """The four-way servo valve (6.18): edges S->1, 2->T for x_v > 0, S->2, 1->T for x_v < 0,
