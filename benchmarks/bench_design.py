@@ -8,7 +8,7 @@ robust design; and the whole commands ``hcctrl design --schedule`` and ``hcctrl 
 --robust`` (start-up included). The reference (default :data:`BEFORE`, main before issues
 14-17) is checked out with ``git
 archive`` into a temporary folder and measured by the same code in a subprocess with that
-folder first on ``sys.path``, so both columns come from the same machine state.
+folder first on ``sys.path`` (:mod:`reference`), so both columns come from the same machine state.
 """
 
 from __future__ import annotations
@@ -17,13 +17,10 @@ import argparse
 import json
 import subprocess
 import sys
-import tarfile
-import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-BEFORE = "bf8e631"  # main before issues 14-17: the figures the issues quote
+from reference import BEFORE, ROOT, reference_tree
 
 IN_PROCESS = r"""
 import json, sys, time
@@ -69,13 +66,7 @@ def main() -> None:
                         help=f"git revision to compare with (default {BEFORE})")
     parser.add_argument("--repeat", type=int, default=2)
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        archive = Path(tmp) / "ref.tar"
-        subprocess.run(["git", "archive", "-o", str(archive), args.reference], cwd=ROOT,
-                       check=True)
-        ref = Path(tmp) / "ref"
-        with tarfile.open(archive) as tar:
-            tar.extractall(ref, filter="data")
+    with reference_tree(args.reference) as ref:
         rows = {}
         for name, source in ((args.reference, ref), ("this checkout", ROOT)):
             timing = _in_process(source, args.repeat)
