@@ -1,6 +1,6 @@
 """Linear model of the compensated lift: crane tip -> servo -> sheave -> cable -> load.
 
-Geometry (DESIGN.md, fig. 6.1): the cable top moves z_tip + 2 x_p and the sheave carries 2 F_c.
+Geometry (fig. 6.1): the cable top moves z_tip + 2 x_p and the sheave carries 2 F_c.
 Perturbations about the static equilibrium:
 
 * cable (6.2): F_c = K_c (z_tip + 2 x_p - z_lo), K_c = EA/L;

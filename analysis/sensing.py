@@ -11,7 +11,7 @@ K_v s x_d to the spool command. The spool command's dependence on the measuremen
 
 which :func:`analysis.transmissibility.sensed_response` combines with the lift model.
 The noise n is white, sampled every T_s and cubic-spline interpolated (as the plant's
-:mod:`sim.measurement`), with the one-sided density of :func:`noise_density`.
+:func:`sim.components.sensor.measurement_noise`), with the one-sided density of :func:`noise_density`.
 """
 
 from __future__ import annotations

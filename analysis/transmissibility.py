@@ -1,6 +1,6 @@
 """Load transmissibility T(jw) = z_lo/z_tip of the compensated lift and predicted attenuation.
 
-Two attenuation forms (DESIGN.md), always named in results:
+Two attenuation forms, always named in results:
 
 * regular (amplitude) form: 1 - |T(jw)| at the wave frequency, the steady forced response;
 * irregular (std) form: 1 - sqrt(integral |T|^2 S_tip dw / integral S_tip dw), the

@@ -1,7 +1,7 @@
 """Configuration: the schema, the embedded thesis baseline, TOML loading and validation.
 
 One TOML file describes one system and one run. The embedded baseline
-(``hcctrl/baseline.toml``, DESIGN.md's thesis parameter set) supplies every value; a user file
+(``hcctrl/baseline.toml``, the thesis's parameter set) supplies every value; a user file
 overrides any subset and ``--set section.key=value`` overrides single values. Everything is
 validated here, once, into frozen dataclasses. Invalid input raises :class:`ConfigError`
 naming the field, the value and what is allowed.

@@ -2,7 +2,7 @@
 
 Format: a CSV file with a header row naming the columns; ``#`` starts a comment line.
 Required columns ``time_s`` [s] and ``heave_m`` [m, up]; optional ``roll_rad`` and
-``pitch_rad`` [rad] in DESIGN.md's axes (roll about x forward, positive lifts port; pitch
+``pitch_rad`` [rad] in :mod:`hcctrl.rao`'s axes (roll about x forward, positive lifts port; pitch
 about y to port, positive bow down), zero when absent. Other columns are ignored.
 
 Time must be strictly increasing. A log may be sampled unevenly; it is resampled (linear

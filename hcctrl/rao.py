@@ -1,6 +1,6 @@
 """Vessel motion RAOs: complex response per unit wave amplitude of heave, roll and pitch.
 
-Internal convention (DESIGN.md), which every source is converted to once, when it is read:
+Internal convention, which every source is converted to once, when it is read:
 
 * axes x forward, y to port, z up; heave xi3 up [m/m], roll phi about x [rad/m], pitch theta
   about y [rad/m] (positive pitch = bow down), so a point (x, y) moves z = xi3 + y phi - x theta;

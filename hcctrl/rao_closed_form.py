@@ -21,7 +21,7 @@ the natural frequency w_n = sqrt(g / (2T)) of the box). Their phases are taken h
 same single-degree-of-freedom oscillator, R above (as Fossen does for these formulas), and the
 long-wave phases: heave follows the wave elevation at midships (H3 -> 1 as w -> 0); pitch
 follows the wave slope, H5 -> j k cos chi, i.e. a quarter period behind the elevation in head
-seas (theta positive bow down, DESIGN.md). Sign changes of sin(s) (waves shorter than the
+seas (theta positive bow down, :mod:`hcctrl.rao`). Sign changes of sin(s) (waves shorter than the
 ship) are kept.
 
 Limits: zero forward speed (a vessel on DP, as the thesis assumes), deep water, a slender

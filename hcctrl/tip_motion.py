@@ -3,7 +3,7 @@
 Built by :func:`hcctrl.vessel.crane_tip_motion` from the sea state and vessel (RAO,
 prescribed heave, or a replayed log). Two representations:
 
-* a sum of components z(t) = sum a_n cos(w_n t + phi_n), DESIGN.md's convention (3.11), with
+* a sum of components z(t) = sum a_n cos(w_n t + phi_n), the convention of :mod:`hcctrl.rao` (3.11), with
   analytic velocity and acceleration;
 * a sampled series (a replayed log) on a uniform grid, interpolated by a cubic spline.
 """

@@ -1,6 +1,6 @@
 """Crane-tip heave from the sea state and the vessel (thesis chapter 3 and its "further work").
 
-The crane tip at (x, y) in the vessel frame moves z = xi3 + y phi - x theta (DESIGN.md), so its
+The crane tip at (x, y) in the vessel frame moves z = xi3 + y phi - x theta (:mod:`hcctrl.rao`), so its
 transfer function from the wave elevation at the origin is H_tip = H3 + y H4 - x H5, its
 spectrum S_tip = |H_tip|^2 S (3.10) and its realisation (3.11)
 z(t) = sum |H_tip(w*)| a_n cos(w* t + eps_n + arg H_tip(w*)).

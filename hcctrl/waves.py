@@ -1,7 +1,7 @@
 """Realisations of the sea surface elevation: regular waves (2.1), long-crested irregular seas
 (2.9)-(2.11).
 
-DESIGN.md's convention: zeta(t) = sum a_n cos(w_n t + eps_n) at the motion reference point
+The convention of :mod:`hcctrl.rao`: zeta(t) = sum a_n cos(w_n t + eps_n) at the motion reference point
 (the origin), a_n = sqrt(2 S(w*) dw) (2.10). The thesis writes (2.1) with a sine; a cosine
 with phase 0 is the same wave shifted by a quarter period.
 

@@ -1,4 +1,5 @@
-"""Verification metrics of one nonlinear run (DESIGN.md "Attenuation"; thesis 6.4-6.9).
+"""Verification metrics of one nonlinear run (thesis 6.4-6.9): the attenuation
+1 - std(z_lo - trend)/std(z_tip), the load's motion about its expected position -payout.
 
 Performance statistics are taken over the analysis window [``analysis_start_s``, end] (after
 the ramp-in transient); events, end-stop hits and snap loads over the whole run.
@@ -6,7 +7,8 @@ the ramp-in transient); events, end-stop hits and snap loads over the whole run.
 Stability judgement (``stable``). A run is judged unstable when any of these holds:
 
 * it stopped early (``completed = False``: a non-finite state, or the cable hauled in to its
-  minimum length) or the plant reported an ``"unstable"`` or ``"non_finite"`` event;
+  minimum length; a non-finite state is reported as a ``"non_finite"`` event and always
+  stops the run) or the plant reported an ``"unstable"`` event;
 * its energy audit does not close: the relative error exceeds :data:`ENERGY_ERROR_LIMIT`
   (event ``"energy_audit"``) — the time series break energy conservation, so none of the
   results can be trusted;

@@ -10,7 +10,7 @@ from hcctrl.config import Config, load_config
 
 @pytest.fixture(scope="session")
 def baseline() -> Config:
-    """The embedded thesis baseline config (DESIGN.md), validated."""
+    """The embedded thesis baseline config (hcctrl/baseline.toml), validated."""
     return load_config()
 
 

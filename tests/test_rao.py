@@ -62,7 +62,7 @@ def _write_csv(path, rows, **settings):
 
 def test_conventions_convert_to_the_internal_one(tmp_path):
     """Lag -> lead flips the phase; Hz -> rad/s; 'from' 0 deg is head seas (180 'to');
-    z-down heave and pitch change sign (DESIGN.md axes); deg/m -> rad/m."""
+    z-down heave and pitch change sign (hcctrl.rao's axes); deg/m -> rad/m."""
     path = tmp_path / "r.csv"
     rows = [(f, h, 1.0, 30.0, 1.0, 30.0, 2.0, 30.0) for f in (0.1, 0.2) for h in (0.0, 90.0)]
     _write_csv(path, rows, frequency_unit="Hz", phase_convention="lag",

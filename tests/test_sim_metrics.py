@@ -1,7 +1,7 @@
 """Metrics, spectra, plots and files of a run, checked on synthetic results with known answers.
 
 The runs here are built from closed-form signals (no plant), so each expected value follows
-from the definitions in DESIGN.md ("Attenuation") and the thesis, not from the implementation.
+from the definitions (sim.metrics' module docstring) and the thesis, not from the implementation.
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def test_attenuation_of_a_scaled_sine_is_the_scale_both_forms():
 
 
 def test_attenuation_removes_the_winch_payout_trend():
-    """DESIGN.md: the load's expected position is -payout; lowering must not count as motion."""
+    """The load's expected position is -payout; lowering must not count as motion."""
     still = compute_metrics(regular(attenuation=0.95))
     lowering = compute_metrics(regular(attenuation=0.95, payout_speed=0.5))
     assert lowering.attenuation == pytest.approx(still.attenuation, abs=1e-9)

@@ -1,4 +1,4 @@
-"""Crane-tip motion (3.10)-(3.11) and z = xi3 + y phi - x theta (DESIGN.md)."""
+"""Crane-tip motion (3.10)-(3.11) and z = xi3 + y phi - x theta (hcctrl.rao's axes)."""
 
 from __future__ import annotations
 
