@@ -113,7 +113,6 @@ PARAMETERS = Layout("plant parameter", (
     real("highpass_omega_rad_s", "heave-filter corner w_c, 0 = no filter"),
     real("spool_omega_rad_s", "w_s, 0 = instantaneous spool"),
     real("spool_damping_ratio", "zeta_s"),
-    real("force_lag_s", "load-cell lag T_l, 0 = none"),
 ), fingerprint=compiled_sources_fingerprint())
 
 # power flows of the energy audit (sim.energy): the first N_SUPPLIED bring energy in
@@ -142,7 +141,6 @@ STATES = Layout("state", (
     real("w_hp_dot", "heave-filter state w' [m s] (constant 0 without the filter)"),
     real("x_v", "position of the dynamic spool [m] (constant without spool dynamics)"),
     real("v_v", "velocity of the dynamic spool [m/s]"),
-    real("force_measured_N", "the load cell's lagged cable force [N]"),
     *(real(f"energy_{flow}", f"integrated power flow '{flow}' of the audit [J]")
       for flow in ENERGY_FLOWS),
 ))
@@ -187,7 +185,6 @@ CHANNEL_SOURCES: tuple[tuple[str, str], ...] = (
     ("supply_pressure_Pa", "p_s"),
     ("swashplate_fraction", "swashplate_fraction"),
     ("cable_force_set_point_N", "cable_force_set_point_N"),
-    ("cable_force_measured_N", "force_measured_N"),
 )
 CHANNELS: tuple[str, ...] = tuple(name for name, _ in CHANNEL_SOURCES)
 # where each channel comes from in the vector [state floats, signal floats]
@@ -348,7 +345,6 @@ def plant_parameters(config: Config, gains: ControllerGains,
         spool_omega_rad_s=(0.0 if config.valve.spool_frequency_hz is None
                            else 2.0 * math.pi * config.valve.spool_frequency_hz),
         spool_damping_ratio=config.valve.spool_damping_ratio,
-        force_lag_s=sensor.force_lag_s,
     ))
 
 
@@ -374,7 +370,6 @@ def initial_state(config: Config, equilibrium: Equilibrium) -> np.ndarray:
     x0["p_s"] = equilibrium.supply_Pa
     x0["force_estimate_N"] = controller_static_force(config)
     x0["x_v"] = equilibrium.spool_m
-    x0["force_measured_N"] = static_cable_force(config)
     return x0
 
 

@@ -155,8 +155,6 @@ def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
     sig.winch_payout_m = payout
     sig.cable_length_m = length
     sig.cable_force_N = f_c
-    if p.force_lag_s > 0.0:  # the load cell: T_l F_m' = F_c - F_m
-        dx.force_measured_N = (f_c - x.force_measured_N) / p.force_lag_s
     return Cable(payout, v_w, a_w, length, elongation, f_c)
 
 
