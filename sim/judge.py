@@ -13,8 +13,8 @@ window of a run takes everything to the run's end (a run that stopped early repo
 there):
 
 * attenuation, std form 1 - sigma(z_lo + payout) / sigma(z_tip), and amplitude form
-  1 - ptp / ptp (DESIGN.md "Attenuation": the trend of the load is -payout). In a run that
-  pays out cable (its length changes) the load motion is also linearly detrended per window:
+  1 - ptp / ptp (the trend of the load is -payout: it follows the paid-out cable). In a run
+  that pays out cable (its length changes) the load motion is also linearly detrended per window:
   the load sinks quasi-statically as the paid-out cable stretches, F_c0 L / EA (20 m at
   3000 m for the baseline), which is not wave motion;
 * the cable force range, F_c0 at the window's mean length (6.4), the dynamic amplification

@@ -1,4 +1,5 @@
-"""Verification metrics of one nonlinear run (DESIGN.md "Attenuation"; thesis 6.4-6.9).
+"""Verification metrics of one nonlinear run (thesis 6.4-6.9): the attenuation
+1 - std(z_lo - trend)/std(z_tip), the load's motion about its expected position -payout.
 
 The run is judged as one window by :func:`sim.judge.judge_window`: statistics over the analysis
 window [``analysis_start_s``, end] (after the ramp-in transient), events, end-stop hits and

@@ -1,7 +1,7 @@
 """Metrics, spectra, plots and files of a run, checked on synthetic results with known answers.
 
 The runs here are built from closed-form signals (no plant), so each expected value follows
-from the definitions in DESIGN.md ("Attenuation") and the thesis, not from the implementation.
+from the definitions (sim.metrics' module docstring) and the thesis, not from the implementation.
 """
 
 from __future__ import annotations
@@ -76,7 +76,7 @@ def test_attenuation_of_a_scaled_sine_is_the_scale_both_forms():
 
 
 def test_attenuation_removes_the_winch_payout_trend():
-    """DESIGN.md: the load's expected position is -payout; lowering must not count as motion."""
+    """The load's expected position is -payout; lowering must not count as motion."""
     still = compute_metrics(regular(attenuation=0.95))
     lowering = compute_metrics(regular(attenuation=0.95, payout_speed=0.5))
     assert lowering.attenuation == pytest.approx(still.attenuation, abs=1e-9)
@@ -371,7 +371,7 @@ def test_the_thresholds_come_from_the_criteria_section():
 
 
 def test_the_load_sinking_as_paid_out_cable_stretches_is_detrended_only_in_a_payout_run():
-    """DESIGN.md: the trend of the load is -payout; in a run whose cable length changes the
+    """The trend of the load is -payout (sim.judge); in a run whose cable length changes the
     load also sinks quasi-statically (F_c0 L / EA) and that linear part is not wave motion. In a
     run at one length the same drift is load motion and counts."""
     sinking = dict(load_position_m=lambda t: 0.15 * np.sin(W_WAVE * t) - 1e-3 * t)
