@@ -68,7 +68,9 @@ def test_zero_speed_lowering_equals_simulate_at_the_start_length(baseline):
     assert low.gain_table.lengths_m[0] == 200.0 and k_i > 0.0
     single = verification_run(config.replace(**{
         "cable.length_m": 200.0, "sim.duration_s": 90.0,
-        "controller.tension_integral_gain": k_i, "controller.tension_proportional_gain": k_pt}))
+        "controller.tension_integral_gain": k_i, "controller.tension_proportional_gain": k_pt,
+        "controller.force_reference_time_s": low.gains.force_reference_time_s,
+        "controller.integral_leak_time_s": low.gains.integral_leak_time_s}))
     a, b = low.result, single.result
     assert np.array_equal(a.time_s, b.time_s)
     for name in a.series:
@@ -228,7 +230,10 @@ def test_lower_json_has_the_issue_keys(baseline, capsys, tmp_path):
     for w in data["windows"]:
         assert {"length_start_m", "length_end_m", "attenuation", "cable_force_min_N",
                 "cable_force_max_N", "slack_fraction", "stable"} <= w.keys()
+        assert w["dynamic_amplification_factor"] == pytest.approx(  # issue 17 §4: F_max/F_static
+            w["cable_force_max_N"] / w["cable_force_static_N"], rel=1e-12)
     csv = (tmp_path / "windows.csv").read_text().splitlines()
+    assert "dynamic_amplification_factor" in csv[0].split(",")
     assert len(csv) == len(data["windows"]) + 1 and csv[0].startswith("phase,length_start_m")
     for name in ("lowering_tension", "lowering_stroke"):
         assert (tmp_path / f"{name}.png").stat().st_size > 0

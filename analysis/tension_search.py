@@ -1,0 +1,643 @@
+"""The search for the best admissible tension-feedback design at one cable length.
+
+Decision variables x = (log K_I, log K_P, log T_f, log T_a) (K_P = 0 is a class of its own);
+objective the predicted irregular attenuation (std form, with the configured motion sensor and
+its noise); constraints:
+
+1. ``stability margins``: the loop is stable, and stays stable when K_I is scaled by any
+   factor in [1/2, 2] (K_P held) and, when K_P > 0, when K_P is (K_I held): 6 dB of gain
+   margin on each tension gain both ways, the idea of (6.37) for K_p. The stable set need not
+   be convex (on short cables the K_I axis has a lower and an upper stability limit), so the
+   whole segment is sampled, at the factors 2^(k/2), k = -2..2 (:func:`margin_factors`).
+2. ``cable-mode damping``: the cable-load mode (the pole in which the load states participate
+   most) has a damping ratio >= :data:`MIN_CABLE_MODE_DAMPING`.
+3. ``piston drift``: the piston's excursion after the static-force estimate's error stays
+   within the drift allowance (half stroke less the 3-hour extreme piston travel and a band).
+4. ``load drift``: the load's excursion stays within ``controller.load_drift_limit_m``.
+
+Objective and constraints are evaluated at zero drag: the conservative side for the
+constraints, and the drag changes the attenuation of an admissible design (cable-mode damping
+>= 0.3) by < 1e-4; the chosen design is re-evaluated with the drag fixed point of
+:mod:`analysis.transmissibility`.
+
+Drift (3, 4): a step error dF at engagement and a ramp r [N/s] of the rope-weight error during
+payout, sup_t (dF |s(t)| + r |q(t)|) with s, q the unit step and ramp responses dF_c0 -> x_p,
+z_lo in closed form (:mod:`analysis.modal`). dF and r enter only as these non-negative
+multipliers, so the admissible set can only grow when dF or r shrinks.
+
+Method, and why it finds the optimum (no monotonicity of anything in anything is assumed):
+
+* **One eigenproblem per candidate.** A(theta) is affine in K_I, K_P, 1/T_f, 1/T_a
+  (:class:`analysis.lift.LiftFamily`), so a candidate costs one small (7-9 state)
+  eigendecomposition, batched over thousands of candidates per numpy call; from it, in closed
+  form: stability, the cable-mode damping (participation factors), the frequency responses on
+  a quadrature of the tip spectrum (modal residues) and the drift responses.
+* **Exhaustive grid.** Every point of a log grid over the box (:class:`SearchGrid`: K_I in
+  steps of 2 over 13 octaves below twice its upper stability limit, K_P = 0 and steps of 4,
+  T_f and T_a in steps of 4 over 2-512 s) is evaluated with every constraint; the margins on
+  the grid use the grid's own neighbours (factors 2^(+-1)) and, for the candidate retained, the
+  full sampling. The best admissible grid point of each K_P class is then the best of the grid,
+  whatever the shape of the admissible set.
+* **Local refinement.** From the three best admissible grid points of each class, a pattern
+  search in the log coordinates: the coordinate moves and the exchange moves of every pair
+  (one up, one down: they follow a drift constraint K_I T ~ const along its boundary), each
+  trial point evaluated with every constraint, the step halved from half a grid spacing down
+  to 1/64 of it; only admissible improvements are accepted, so the result is at least as good
+  as the grid's best. Objective and constraints are smooth in the log coordinates (rational
+  functions of the gains away from the stability boundary) and every admissible component is
+  at least a factor 4 wide in K_I (and in K_P) by the margin constraint itself, wider than two
+  grid steps, so a component holding the optimum holds grid points, and the refinement climbs
+  from them to its optimum. tests/test_tension_search.py checks the result against an
+  independent, finer grid.
+* **When nothing is admissible**, the constraints are taken one by one in the order above and
+  the first that empties the set is reported as binding, with the best (refined) design of the
+  constraints before it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import simpson
+
+from analysis import modal
+from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily
+
+MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
+GAIN_MARGIN_FACTOR = 2.0  # 6 dB on each tension gain, as (6.37) for K_p
+MARGIN_SAMPLES = 2  # the segment [g/2, 2 g] is checked at 2^(k/MARGIN_SAMPLES), |k| <= this
+CONSTRAINTS = ("stability margins", "cable-mode damping", "piston drift", "load drift")
+
+_Z_TIP, _DF, _U_V = (FAMILY_INPUTS.index(x) for x in ("z_tip", "dF_c0", "u_v"))
+_Z_LO, _X_P = FAMILY_OUTPUTS.index("z_lo"), FAMILY_OUTPUTS.index("x_p")
+_QUADRATURE_POINTS = 41  # Simpson nodes of the tip spectrum in the search (odd)
+_DRIFT_SAMPLES = 40  # log-spaced times of the drift responses ...
+_DRIFT_DECAYS = 12.0  # ... up to this many time constants of the slowest mode
+_DRIFT_START_S = 0.05  # ... from this time (the fast transients have not moved the piston)
+_CHUNK = 4096  # candidates per batched eigendecomposition
+_STARTS = 1  # refinements per K_P class (from its best admissible grid point)
+_REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
+
+
+def margin_factors() -> np.ndarray:
+    """The gain factors 2^(k/MARGIN_SAMPLES), |k| <= MARGIN_SAMPLES, of the margin check."""
+    return GAIN_MARGIN_FACTOR ** (np.arange(-MARGIN_SAMPLES, MARGIN_SAMPLES + 1)
+                                  / MARGIN_SAMPLES)
+
+
+def log_grid(low: float, high: float, step: float) -> np.ndarray:
+    """high / step^k down to low (both included when high/low is a power of step), increasing."""
+    n = int(math.floor(math.log(high / low) / math.log(step) + 1e-9))
+    return high / step ** np.arange(n, -1, -1)
+
+
+@dataclass(frozen=True)
+class SearchGrid:
+    """The exhaustive grid of the search.
+
+    Attributes
+    ----------
+    k_i_step, k_p_step, time_step : float
+        Ratio between neighbouring grid values of K_I, K_P and T_f, T_a.
+    k_i_octaves : float
+        The K_I grid spans 2^-k_i_octaves .. 1 times twice the upper stability limit of K_I
+        without K_P and remedy.
+    k_p_octaves : float
+        The K_P grid spans 2^-k_p_octaves .. 1 times 2/K_c (a proportional shift that triples
+        the compliance of the cable seen by the force loop), plus K_P = 0.
+    time_range_s : (float, float)
+        T_f and T_a range [s].
+    """
+
+    k_i_step: float = 2.0
+    k_p_step: float = 4.0
+    time_step: float = 4.0
+    k_i_octaves: float = 13.0
+    k_p_octaves: float = 12.0
+    time_range_s: tuple[float, float] = (2.0, 512.0)
+
+
+GRID = SearchGrid()
+
+
+@dataclass(frozen=True)
+class DriftLoad:
+    """What the drift constraints must tolerate.
+
+    Attributes
+    ----------
+    step_N : float
+        Static-force error at engagement dF [N] (the estimate's error).
+    ramp_N_s : float
+        Rate of the rope-weight error during payout r [N/s].
+    piston_allowance_m : float
+        Largest admissible piston excursion [m].
+    load_limit_m : float
+        Largest admissible load excursion [m].
+    """
+
+    step_N: float
+    ramp_N_s: float
+    piston_allowance_m: float
+    load_limit_m: float
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One design and everything the search knows of it.
+
+    Attributes
+    ----------
+    k_i, k_pt, t_f, t_a : float
+        K_I [m/(N s)], K_P [m/N], T_f, T_a [s].
+    attenuation : float
+        The objective (std form; -inf where the loop is unstable).
+    stable_margins, damping_ok, piston_ok, load_ok : bool
+        The constraints (:data:`CONSTRAINTS`).
+    mode_damping : float
+        Damping ratio of the cable-load mode.
+    piston_peak_m, load_peak_m : float
+        The drift excursions for the :class:`DriftLoad` (inf where the loop is unstable or
+        the cable mode not damped: there the drift is not computed).
+    """
+
+    k_i: float
+    k_pt: float
+    t_f: float
+    t_a: float
+    attenuation: float
+    stable_margins: bool
+    damping_ok: bool
+    piston_ok: bool
+    load_ok: bool
+    mode_damping: float
+    piston_peak_m: float
+    load_peak_m: float
+
+    @property
+    def flags(self) -> tuple[bool, bool, bool, bool]:
+        return self.stable_margins, self.damping_ok, self.piston_ok, self.load_ok
+
+    @property
+    def admissible(self) -> bool:
+        return all(self.flags)
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """The best admissible design, or why there is none.
+
+    Attributes
+    ----------
+    best : Candidate or None
+        The best admissible design (None: nothing admissible).
+    best_integral_only : Candidate or None
+        The best admissible design with K_P = 0.
+    binding_constraint : str or None
+        With nothing admissible: the first of :data:`CONSTRAINTS` that empties the set.
+    best_without_binding : Candidate or None
+        The best design of the constraints before the binding one.
+    grid_points : int
+        Grid points evaluated.
+    """
+
+    best: Candidate | None
+    best_integral_only: Candidate | None
+    binding_constraint: str | None
+    best_without_binding: Candidate | None
+    grid_points: int
+
+
+@dataclass(frozen=True, eq=False)
+class _Batch:
+    """Objective and constraint values of N candidates (arrays of length N)."""
+
+    q: np.ndarray
+    stable: np.ndarray
+    attenuation: np.ndarray
+    mode_damping: np.ndarray
+    piston_peak: np.ndarray
+    load_peak: np.ndarray
+
+
+def simpson_weights(x: np.ndarray) -> np.ndarray:
+    """Weights w of scipy's Simpson rule on the nodes x: simpson(y, x=x) = w @ y (it is linear
+    in y); written out for an odd number of equally spaced nodes (composite Simpson), else
+    taken from scipy column by column."""
+    x = np.asarray(x, float)
+    h = np.diff(x)
+    if len(x) % 2 == 1 and len(x) > 2 and np.allclose(h, h[0], rtol=1e-9, atol=0.0):
+        w = np.full(len(x), 2.0)
+        w[1::2] = 4.0
+        w[0] = w[-1] = 1.0
+        return w * h[0] / 3.0
+    return np.array([simpson(e, x=x) for e in np.eye(len(x))])
+
+
+_NAMES = ("k_i", "k_pt", "t_f", "t_a")
+
+
+class TensionSearch:
+    """Objective and constraints of the tension design at one length (module docstring).
+
+    Parameters
+    ----------
+    family : LiftFamily
+    drag : float
+        The P-only linearised drag d_0 [N s/m] (kept for the caller's re-evaluation; the search
+        itself is at zero drag, module docstring).
+    omega, density : ndarray
+        Crane-tip spectrum on an equally spaced grid [rad/s], [m^2 s/rad].
+    correction : ndarray or None
+        Sensing correction u_v/z_tip on that grid
+        (:func:`analysis.transmissibility.sensing_correction`), None for the ideal sensor.
+    noise : (ndarray, ndarray) or None
+        (noise grid, |R(jw)|^2 S_n(w) on it): the noise variance is int |z_lo/u_v|^2 of that;
+        None without noise.
+    k_i_upper : float
+        Upper stability limit of K_I without K_P and remedy (the grid's scale) [m/(N s)].
+    drift : DriftLoad
+    grid : SearchGrid
+    fixed : dict, optional
+        Coordinates held fixed (``"k_i"``, ``"k_pt"``, ``"t_f"``, ``"t_a"``).
+    """
+
+    def __init__(self, family: LiftFamily, drag: float, omega: np.ndarray, density: np.ndarray,
+                 correction: np.ndarray | None, noise: tuple[np.ndarray, np.ndarray] | None,
+                 k_i_upper: float, drift: DriftLoad, grid: SearchGrid = GRID,
+                 fixed: dict[str, float] | None = None):
+        self.family, self.drag, self.drift, self.grid = family, drag, drift, grid
+        self.fixed = dict(fixed or {})
+        omega, density = np.asarray(omega, float), np.asarray(density, float)
+        # the spectrum's grid thinned to a Simpson quadrature: |T|^2 of an admissible design is
+        # smooth (cable mode damped >= 0.3), so 41 nodes give the variance to ~1e-4 relative
+        stride = max(1, (len(omega) - 1) // (_QUADRATURE_POINTS - 1))
+        nodes = np.unique(np.append(np.arange(0, len(omega), stride), len(omega) - 1))
+        self.omega = omega[nodes]
+        self.weights = simpson_weights(self.omega) * density[nodes]
+        self.m0 = float(simpson(density, x=omega))
+        self.correction = None if correction is None else np.asarray(correction)[nodes]
+        self.noise = None
+        if noise is not None:
+            w_n, s_n = (np.asarray(x, float) for x in noise)
+            self.noise = (w_n, simpson_weights(w_n) * s_n)
+        top = 2.0 * k_i_upper
+        kp_top = 2.0 / family.cable_stiffness_N_m
+        self.axes = {
+            "k_i": log_grid(top * 2.0 ** -grid.k_i_octaves, top, grid.k_i_step),
+            "k_pt": np.concatenate([[0.0], log_grid(kp_top * 2.0 ** -grid.k_p_octaves, kp_top,
+                                                    grid.k_p_step)]),
+            "t_f": log_grid(*grid.time_range_s, grid.time_step),
+            "t_a": log_grid(*grid.time_range_s, grid.time_step),
+        }
+        for name, value in self.fixed.items():
+            self.axes[name] = np.array([float(value)])
+        self.bounds = {name: (float(v.min()), float(v.max())) for name, v in self.axes.items()}
+        self.evaluations = 0
+
+    # --- coordinates ---------------------------------------------------------------------
+
+    @staticmethod
+    def q_of(k_i, k_pt, t_f, t_a) -> np.ndarray:
+        """Family coordinates q = (K_I, K_P, 1/T_f, 1/T_a) (..., 4)."""
+        k_i, k_pt, t_f, t_a = np.broadcast_arrays(*(np.asarray(x, float)
+                                                    for x in (k_i, k_pt, t_f, t_a)))
+        return np.stack([k_i, k_pt, 1.0 / t_f, 1.0 / t_a], axis=-1)
+
+    # --- one batched evaluation ----------------------------------------------------------
+
+    def _batch(self, q: np.ndarray, drift_above: float = -np.inf) -> _Batch:
+        """Every quantity of the candidates q (N, 4) from one batched eigendecomposition; the
+        drift only where it can matter: cable mode damped and attenuation > ``drift_above``
+        (elsewhere inf)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        out = [self._chunk(q[i:i + _CHUNK], drift_above) for i in range(0, len(q), _CHUNK)]
+        if len(out) == 1:
+            return out[0]
+        return _Batch(*(np.concatenate([getattr(b, f) for b in out]) for f in
+                        ("q", "stable", "attenuation", "mode_damping", "piston_peak", "load_peak")))
+
+    def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
+        self.evaluations += len(q)
+        fam = self.family
+        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+        a, b = fam.a_matrix(theta), fam.b_matrix(theta)
+        poles, right = np.linalg.eig(a)
+        stable = np.all(poles.real < 0.0, axis=-1)
+        n = len(q)
+        att = np.full(n, -np.inf)
+        zeta = np.full(n, -np.inf)
+        piston = np.full(n, np.inf)
+        load = np.full(n, np.inf)
+        k = np.flatnonzero(stable)
+        if k.size:
+            poles, right, b = poles[k], right[k], b[k]
+            try:
+                left = np.linalg.inv(right)
+            except np.linalg.LinAlgError:  # a defective member: solve one by one
+                left = np.array([np.linalg.pinv(v) for v in right])
+            m = modal.Modes(poles=poles, right=right, left=left)
+            weight = np.where(poles.imag < 0.0, -np.inf, m.participation(fam.load_states))
+            mode = np.take_along_axis(poles, np.argmax(weight, axis=-1)[:, None], -1)[:, 0]
+            zeta[k] = -mode.real / np.maximum(np.abs(mode), 1e-300)
+            att[k] = self._attenuation(m, b)
+            need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
+            if need.any():
+                sub = modal.Modes(poles=poles[need], right=right[need], left=left[need])
+                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[need])
+        return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
+                      piston_peak=piston, load_peak=load)
+
+    def _attenuation(self, m: modal.Modes, b: np.ndarray) -> np.ndarray:
+        fam = self.family
+        wave = modal.frequency_response(m.poles, m.residues(b[..., _Z_TIP], fam.c[_Z_LO]),
+                                        fam.d[_Z_LO, _Z_TIP], self.omega)
+        if self.correction is not None or self.noise is not None:
+            spool_residues = m.residues(b[..., _U_V], fam.c[_Z_LO])
+        if self.correction is not None:
+            wave = wave + modal.frequency_response(m.poles, spool_residues,
+                                                   fam.d[_Z_LO, _U_V], self.omega) * self.correction
+        variance = np.abs(wave) ** 2 @ self.weights
+        if self.noise is not None:
+            spool = modal.frequency_response(m.poles, spool_residues, fam.d[_Z_LO, _U_V],
+                                             self.noise[0])
+            variance = variance + np.abs(spool) ** 2 @ self.noise[1]
+        return 1.0 - np.sqrt(np.maximum(variance, 0.0) / self.m0)
+
+    def _drift_peaks(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """sup_t (dF |s(t)| + r |q(t)|) of x_p and z_lo on log-spaced times up to
+        :data:`_DRIFT_DECAYS` time constants of the slowest mode (the modal sums of
+        :mod:`analysis.modal`, the exponentials shared by both outputs and both inputs)."""
+        d = self.drift
+        decay = np.min(-m.poles.real, axis=-1)
+        stop = np.maximum(_DRIFT_DECAYS / decay, 10.0 * _DRIFT_START_S)
+        t = _DRIFT_START_S * (stop[:, None] / _DRIFT_START_S) ** np.linspace(0.0, 1.0,
+                                                                             _DRIFT_SAMPLES)
+        lam = m.poles[:, None, :]
+        first = np.expm1(lam * t[:, :, None]) / lam  # (e^{lt} - 1)/l, every pole stable
+        second = (first - t[:, :, None]) / lam if d.ramp_N_s > 0.0 else None
+        peaks = []
+        for output in (_X_P, _Z_LO):
+            res = m.residues(b[..., _DF], self.family.c[output])[:, None, :]
+            excursion = d.step_N * np.abs(np.sum(first * res, axis=-1).real)
+            if second is not None:
+                excursion = excursion + d.ramp_N_s * np.abs(np.sum(second * res, axis=-1).real)
+            peaks.append(excursion.max(axis=-1))
+        return peaks[0], peaks[1]
+
+    def attenuation(self, q: np.ndarray) -> np.ndarray:
+        """The objective at the points q (..., 4) (-inf where the loop is unstable)."""
+        q = np.asarray(q, float)
+        return self._batch(q.reshape(-1, 4)).attenuation.reshape(q.shape[:-1])
+
+    def _stable(self, q: np.ndarray) -> np.ndarray:
+        """Stability of the candidates q (N, 4), eigenvalues only."""
+        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+        out = np.empty(len(q), dtype=bool)
+        for i in range(0, len(q), _CHUNK):
+            out[i:i + _CHUNK] = np.all(
+                np.linalg.eigvals(self.family.a_matrix(theta[i:i + _CHUNK])).real < 0.0, axis=-1)
+        self.evaluations += len(q)
+        return out
+
+    def margins(self, q: np.ndarray) -> np.ndarray:
+        """Constraint 1 at the points q (N, 4), each stable itself: stable at every margin
+        factor of both gains (of K_P only when it is > 0)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        f = margin_factors()
+        f = f[f != 1.0]
+        trials, owner = [], []
+        for index in (0, 1):
+            rows = np.flatnonzero(q[:, index] > 0.0)
+            scaled = np.repeat(q[rows, None, :], len(f), axis=1)
+            scaled[:, :, index] *= f
+            trials.append(scaled.reshape(-1, 4))
+            owner.append(np.repeat(rows, len(f)))
+        stable = self._stable(np.concatenate(trials))
+        ok = np.ones(len(q), dtype=bool)
+        np.logical_and.at(ok, np.concatenate(owner), stable)
+        return ok
+
+    def _candidates(self, batch: _Batch, margins: np.ndarray) -> list[Candidate]:
+        d = self.drift
+        return [Candidate(k_i=float(q[0]), k_pt=float(q[1]), t_f=float(1.0 / q[2]),
+                          t_a=float(1.0 / q[3]), attenuation=float(att), stable_margins=bool(ok),
+                          damping_ok=bool(z >= MIN_CABLE_MODE_DAMPING),
+                          piston_ok=bool(p <= d.piston_allowance_m),
+                          load_ok=bool(lo <= d.load_limit_m), mode_damping=float(z),
+                          piston_peak_m=float(p), load_peak_m=float(lo))
+                for q, att, ok, z, p, lo in zip(batch.q, batch.attenuation, margins,
+                                                batch.mode_damping, batch.piston_peak,
+                                                batch.load_peak)]
+
+    def evaluate(self, q: np.ndarray) -> list[Candidate]:
+        """Every constraint and the objective at the points q (N, 4)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        return self._candidates(self._batch(q), self.margins(q))
+
+    # --- the search ----------------------------------------------------------------------
+
+    def _prefix_flags(self, batch: _Batch, margins: np.ndarray) -> np.ndarray:
+        """(N, 4) bools: the constraints of :data:`CONSTRAINTS` in order."""
+        d = self.drift
+        return np.column_stack([margins, batch.mode_damping >= MIN_CABLE_MODE_DAMPING,
+                                batch.piston_peak <= d.piston_allowance_m,
+                                batch.load_peak <= d.load_limit_m])
+
+    def _grid(self, axes: dict[str, np.ndarray]) -> tuple[_Batch, np.ndarray]:
+        """Every point of the tensor grid ``axes`` (the drift not yet computed), and whether it
+        is stable at the margin factors of K_I and K_P that are grid neighbours (the others
+        are checked when a point is chosen). The K_I axis is padded at both ends so that its
+        end points have their neighbours."""
+        f = margin_factors()
+        f = f[f != 1.0]
+
+        def offsets(values: np.ndarray) -> list[int]:
+            """Index offsets of the margin factors on a geometric axis."""
+            v = values[values > 0.0]
+            if len(v) < 2:
+                return []
+            step = math.log(v[1] / v[0])
+            k = np.log(f) / step
+            return [int(round(x)) for x in k if abs(x - round(x)) < 1e-6]
+
+        k_i = axes["k_i"]
+        di = offsets(k_i)
+        pad = max((abs(o) for o in di), default=0)
+        if pad:
+            ratio = k_i[1] / k_i[0]
+            k_i = np.concatenate([k_i[0] * ratio ** np.arange(-pad, 0), k_i,
+                                  k_i[-1] * ratio ** np.arange(1, pad + 1)])
+        q_all = self.q_of(*np.meshgrid(k_i, axes["k_pt"], axes["t_f"], axes["t_a"],
+                                       indexing="ij"))
+        batch = self._batch(q_all.reshape(-1, 4), drift_above=np.inf)
+        stable = batch.stable.reshape(q_all.shape[:-1])
+        n_i = len(axes["k_i"])
+        inner = slice(pad, pad + n_i)
+        margins = stable[inner].copy()
+        for o in di:
+            margins &= stable[pad + o:pad + o + n_i]
+        k_p = axes["k_pt"]
+        positive = np.flatnonzero(k_p > 0.0)
+        for o in offsets(k_p):
+            j = positive + o
+            ok = (j >= positive.min(initial=0)) & (j < len(k_p))
+            shifted = np.zeros_like(margins[:, positive])
+            shifted[:, ok] = stable[inner][:, j[ok]]
+            margins[:, positive] &= shifted
+        keep = np.zeros(stable.shape, dtype=bool)
+        keep[inner] = True
+        sel = keep.reshape(-1)
+        points = _Batch(*(getattr(batch, name)[sel].copy() for name in
+                          ("q", "stable", "attenuation", "mode_damping", "piston_peak",
+                           "load_peak")))
+        return points, margins.reshape(-1)
+
+    def _fine_axes(self, around: Candidate) -> dict[str, np.ndarray]:
+        """A fine (K_I, K_P) grid around a point, at its T_f, T_a: K_I in steps of 2^(1/4)
+        within +-2 octaves, K_P = 0 and steps of 2^(1/2) over the coarse range (every margin
+        factor a neighbour). The margins carve narrow admissible slivers in (K_I, K_P): on
+        short cables K_P raises the upper K_I limit only in a window of K_P, and the gain in
+        attenuation lies along that ridge, which the coarse grid and a local search from K_P
+        ~ 0 (where the attenuation is flat in K_P) both miss."""
+        ax = self.axes
+        if len(ax["k_i"]) == 1:
+            k_i = ax["k_i"]
+        else:
+            k_i = around.k_i * 2.0 ** np.arange(-2.0, 2.125, 0.25)
+        if len(ax["k_pt"]) == 1:
+            k_pt = ax["k_pt"]
+        else:
+            top = ax["k_pt"].max()
+            k_pt = np.concatenate([[0.0], top * 2.0 ** -np.arange(self.grid.k_p_octaves, -0.25,
+                                                                   -0.5)])
+        return {"k_i": k_i, "k_pt": k_pt, "t_f": np.array([around.t_f]),
+                "t_a": np.array([around.t_a])}
+
+    def _ranked(self, batch: _Batch, index: np.ndarray, prefix: int, count: int,
+                better_than: float = -np.inf, drift_known: bool = True) -> list[Candidate]:
+        """Up to ``count`` best of the candidates ``index`` of ``batch`` that meet the first
+        ``prefix`` constraints and beat ``better_than``, best first. The costly constraints
+        are checked last and only for the candidates that could be chosen, in order of
+        attenuation: the drift (when not ``drift_known``: computed here, in chunks, and
+        stored in ``batch``) and the margins."""
+        damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
+        ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
+        index = index[ok]
+        order = index[np.argsort(-batch.attenuation[index], kind="stable")]
+        found: list[Candidate] = []
+        chunk = 64 if not drift_known and prefix > 2 else max(count, 1)
+        for start in range(0, len(order), chunk):
+            idx = order[start:start + chunk]
+            if not drift_known and prefix > 2:
+                again = self._batch(batch.q[idx])
+                batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
+            flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
+            idx = idx[np.all(flags[:, 1:prefix], axis=1)]
+            for i in idx:  # the margins, best first, until enough are found
+                part = _Batch(*(getattr(batch, f)[i:i + 1] for f in
+                                ("q", "stable", "attenuation", "mode_damping", "piston_peak",
+                                 "load_peak")))
+                (c,) = self._candidates(part, self.margins(part.q))
+                if c.stable_margins:
+                    found.append(c)
+                    if len(found) >= count:
+                        return found
+        return found
+
+    def refine(self, start: Candidate, prefix: int = len(CONSTRAINTS)) -> Candidate:
+        """Pattern search in the log coordinates from a point that meets the first ``prefix``
+        constraints, inside the grid's range (module docstring)."""
+        free = [k for k, name in enumerate(_NAMES)
+                if len(self.axes[name]) > 1 and not (name == "k_pt" and start.k_pt == 0.0)]
+        grid = self.grid
+        steps = np.log([grid.k_i_step, grid.k_p_step, grid.time_step, grid.time_step]) / 2.0
+        lo = np.log([max(self.bounds[n][0], 1e-300) for n in _NAMES])
+        hi = np.log([max(self.bounds[n][1], 1e-300) for n in _NAMES])
+        lo[0], hi[0] = lo[0] - steps[0], hi[0] + steps[0]
+        directions = []
+        for i in free:
+            e = np.zeros(4)
+            e[i] = 1.0
+            directions += [e, -e]
+        for a in range(len(free)):
+            for c in range(a + 1, len(free)):
+                e = np.zeros(4)
+                e[free[a]], e[free[c]] = 1.0, -1.0
+                directions += [e, -e]
+        if not directions:
+            return start
+        directions = np.array(directions)
+        best = start
+        for _ in range(_REFINE_HALVINGS):
+            while True:
+                x = np.log([best.k_i, max(best.k_pt, 1e-300), best.t_f, best.t_a])
+                y = np.clip(x + directions * steps, lo, hi)
+                y = y[np.any(y != x, axis=1)]
+                if not len(y):
+                    break
+                v = np.exp(y)
+                q = self.q_of(v[:, 0], v[:, 1] if best.k_pt > 0.0 else 0.0, v[:, 2], v[:, 3])
+                better = self._ranked(self._batch(q, drift_above=best.attenuation),
+                                      np.arange(len(q)), prefix, 1, best.attenuation)
+                if not better:
+                    break
+                best = better[0]
+            steps = steps / 2.0
+        return best
+
+    def _refined(self, starts: list[Candidate], prefix: int) -> Candidate | None:
+        if not starts:
+            return None
+        return max((self.refine(s, prefix) for s in starts), key=lambda c: c.attenuation)
+
+    def search(self) -> SearchResult:
+        """The best admissible design (module docstring)."""
+        coarse = self._grid(self.axes)
+        stages = [coarse]
+
+        def pooled() -> tuple[_Batch, np.ndarray]:
+            if len(stages) == 1:
+                return stages[0]
+            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages]) for name in
+                             ("q", "stable", "attenuation", "mode_damping", "piston_peak",
+                              "load_peak"))),
+                    np.concatenate([m for _, m in stages]))
+
+        def starts(k: int) -> list[list[Candidate]]:
+            """The best grid points of each K_P class meeting the first k constraints."""
+            grid, margins = pooled()
+            ok = margins & grid.stable
+            return [self._ranked(grid, np.flatnonzero(in_class & ok), k, _STARTS,
+                                 drift_known=False)
+                    for in_class in (grid.q[:, 1] == 0.0, grid.q[:, 1] > 0.0)]
+
+        def fine_stage(k: int) -> None:
+            """Add the fine (K_I, K_P) grid around the best point meeting k constraints."""
+            found = [c for group in starts(k) for c in group]
+            if found:
+                stages.append(self._grid(self._fine_axes(max(found,
+                                                             key=lambda c: c.attenuation))))
+
+        full = len(CONSTRAINTS)
+        fine_stage(full)
+        refined = [self._refined(group, full) for group in starts(full)]
+        found = [c for c in refined if c is not None]
+        grid, margins = pooled()
+        if found:
+            return SearchResult(best=max(found, key=lambda c: c.attenuation),
+                                best_integral_only=refined[0], binding_constraint=None,
+                                best_without_binding=None, grid_points=len(grid.q))
+        # nothing admissible: every grid point meeting the margins and the damping now has its
+        # drift; the first constraint that empties the set (on the grid) is binding
+        prefix = np.cumprod(self._prefix_flags(grid, margins & grid.stable), axis=1).astype(bool)
+        k = next(k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any())
+        without = None
+        if k > 0:
+            fine_stage(k)
+            without = max((c for c in (self._refined(g, k) for g in starts(k)) if c is not None),
+                          key=lambda c: c.attenuation, default=None)
+        return SearchResult(best=None, best_integral_only=None, binding_constraint=CONSTRAINTS[k],
+                            best_without_binding=without, grid_points=len(pooled()[0].q))
