@@ -3,7 +3,7 @@ detector that finds the plant's events.
 
 Adding an event kind is a change here (the kind, its code and its description, and for a plant
 event its line in :func:`detect`), or in :mod:`sim.run` (the run ends early) or
-:mod:`sim.metrics` (judged after the run) for the others. The compiled detector reads the
+:mod:`sim.judge` (judged after the run) for the others. The compiled detector reads the
 plant's state and signals by name (:mod:`sim.layout`) and keeps its memory of the conditions
 in a record of :data:`DETECTOR_FLAGS`; the codes are an ``IntEnum`` (one compiled type for
 all kinds).
@@ -68,7 +68,7 @@ if PLANT_EVENT_KINDS != tuple(code.name.lower() for code in PlantEvent):
 CABLE_MIN_LENGTH = "cable_min_length"  # hauled in to the shortest cable allowed
 RUN_EVENT_KINDS: tuple[str, ...] = (CABLE_MIN_LENGTH,)
 
-# Events judged from the time series after the run (sim.metrics).
+# Events judged from the time series after the run (sim.judge).
 OSCILLATION_GROWTH = "oscillation_growth"
 CABLE_LOAD_MODE = "cable_load_mode"
 ENERGY_AUDIT = "energy_audit"  # the energy balance does not close: results not trustworthy
