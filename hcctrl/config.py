@@ -354,6 +354,12 @@ class ControllerConfig:
     load_mass_estimate_kg: float | None = key("kg", "the load mass the controller believes "
                                               "(its initial static force F_c0); absent = the "
                                               "true load.mass_kg", gt=0.0, optional=True)
+    rope_weight_estimate_kg_m: float | None = key(
+        "kg/m", "the rope's submerged weight per length the controller believes (the rope "
+        "term of its static force and of its set point during payout, F^_c0(L) = F^_c0 + w^ g "
+        "payout); a value other than the true cable.submerged_mass_per_length_kg_m puts a "
+        "rope-weight error into the plant (to verify cable.weight_uncertainty); absent = the "
+        "true weight", ge=-100.0, le=1000.0, optional=True)
     velocity_feedforward: bool = key("", "add K_v x_d' to the spool command, K_v = A_p/K_q (the "
                                      "inverse of the servo's velocity gain (6.33)); x_d' is the "
                                      "velocity of the motion part -z_meas/2 of the reference")
@@ -889,6 +895,10 @@ def _check_consistency(c: Config) -> None:
                           "expected > 0 [s] when the winch does not move (lowering.speed_m_s = 0 "
                           "or end_length_m = start_length_m): nothing would run")
     _check_sensor_and_valve(c)
+    ctl = c.controller
+    if ctl.static_force_estimate == "measured" and (ctl.tension_integral_gain > 0.0
+                                                    or ctl.tension_proportional_gain > 0.0):
+        check_engagement_fits(c)
     if c.sim.dt_s > 1.0 / c.sim.output_rate_hz:
         raise ConfigError("sim.dt_s", c.sim.dt_s,
                           f"expected <= 1/sim.output_rate_hz = {1.0 / c.sim.output_rate_hz:g} [s]")
@@ -910,6 +920,29 @@ def _check_consistency(c: Config) -> None:
                           f"i.e. winch.speed_m_s >= "
                           f"{(MIN_CABLE_LENGTH_M - c.cable.length_m) / c.sim.duration_s:.4g} "
                           "[m/s] (or a longer cable or a shorter run)")
+
+
+def check_engagement_fits(c: Config) -> None:
+    """A run whose tension feedback engages after a P-only averaging phase (``controller.
+    static_force_estimate = "measured"``) must hold an analysis window after it: the window
+    starts ``sim.transient_s`` after the engagement at ``controller.engagement_average_s``.
+
+    Raises
+    ------
+    ConfigError
+        Fewer than ``MIN_WINDOW_SAMPLES`` output samples in that window (names
+        ``sim.duration_s`` and the keys that move the window).
+    """
+    start = c.controller.engagement_average_s + c.sim.transient_s
+    need = start + (MIN_WINDOW_SAMPLES + 1) / c.sim.output_rate_hz
+    if c.sim.duration_s < need:
+        raise ConfigError("sim.duration_s", c.sim.duration_s,
+                          f"expected >= {need:g} [s] with tension feedback and "
+                          "controller.static_force_estimate = \"measured\": it engages after "
+                          f"controller.engagement_average_s = {c.controller.engagement_average_s:g}"
+                          f" s of P-only operation and the analysis window starts sim.transient_s"
+                          f" = {c.sim.transient_s:g} s later (or a shorter one of those, or "
+                          "static_force_estimate = \"load-mass\")")
 
 
 # explicit RK4 resolves the spool oscillator accurately only for w_s dt well below its

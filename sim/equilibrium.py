@@ -43,12 +43,24 @@ class Equilibrium:
     spool_m: float
 
 
+def rope_weight_estimate(config: Config) -> float:
+    """The rope's submerged weight per length the controller believes [kg/m]:
+    ``controller.rope_weight_estimate_kg_m``, absent = the true
+    ``cable.submerged_weight_kg_m``."""
+    estimate = config.controller.rope_weight_estimate_kg_m
+    return config.cable.submerged_weight_kg_m if estimate is None else estimate
+
+
 def controller_static_force(config: Config) -> float:
     """The static cable force the controller starts from [N]: (6.4) at rest with the load mass
-    it believes, ``controller.load_mass_estimate_kg`` (absent = the true mass)."""
+    and the rope weight it believes, ``controller.load_mass_estimate_kg`` and
+    ``controller.rope_weight_estimate_kg_m`` (absent = the true ones). With
+    ``controller.static_force_estimate = "measured"`` the engagement replaces it by the
+    measured mean before the tension feedback acts on it."""
     estimate = config.controller.load_mass_estimate_kg
-    return static_cable_force(config) + (0.0 if estimate is None
-                                         else (estimate - config.load.mass_kg) * G)
+    load_error = 0.0 if estimate is None else estimate - config.load.mass_kg
+    rope_error = rope_weight_estimate(config) - config.cable.submerged_weight_kg_m
+    return static_cable_force(config) + (load_error + rope_error * config.cable.length_m) * G
 
 
 def orifice_gain(config: Config) -> float:

@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 from scipy.integrate import solve_ivp
 
+from sim.components.controller import engage
 from sim.components.sensor import (
     MeasurementNoise,
     delay_line,
@@ -175,10 +176,12 @@ def rk4_step(t: float, dt: float, records: np.ndarray, floats: np.ndarray, p: np
 def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
                 signal_floats: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
                 source: tuple, noise: tuple, dt: float, n_steps: int, stride: int,
-                sources: np.ndarray, out: np.ndarray, detector_flags: np.ndarray,
-                event_log: np.ndarray) -> tuple[int, bool]:
+                engage_step: int, sources: np.ndarray, out: np.ndarray,
+                detector_flags: np.ndarray, event_log: np.ndarray) -> tuple[int, bool]:
     """RK4 over ``n_steps`` steps of ``dt`` from the state of a :class:`StateBank`
-    (``records``, ``floats``; advanced in place); returns (steps done, completed).
+    (``records``, ``floats``; advanced in place); returns (steps done, completed). At the
+    start of step ``engage_step`` (t_e; -1: never) the tension feedback engages
+    (:func:`sim.components.controller.engage`), before that step's output sample.
     ``params``, ``tension_gains``, ``detector_flags`` and ``event_log`` are one record each
     (shape (1,)); ``source`` and ``noise`` are the tip motion and the sensor noise in their
     compiled form (:meth:`sim.excitation.Excitation.compiled`,
@@ -236,6 +239,9 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
         noise_m, piece = noise_along(t + half, noise_breaks, noise_coef, piece)
         noise1, piece = noise_along(t1, noise_breaks, noise_coef, piece)
         # the plant at the step's start: its output sample and its events; the step
+        if i == engage_step:  # the signals at t_e, then the reset
+            evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
+            engage(x, p, tension, sig)
         evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
         if i % stride == 0:
             record(out[i // stride], xv, sv, sources)
@@ -270,7 +276,9 @@ def output_grid(duration_s: float, output_rate_hz: float, dt_s: float) -> tuple[
 def integrate_fixed(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
                     exc: Excitation, noise: MeasurementNoise, duration_s: float,
                     output_rate_hz: float, dt_s: float) -> RawRun:
-    """Fixed-step RK4 run of the plant from ``x0`` over ``duration_s``.
+    """Fixed-step RK4 run of the plant from ``x0`` over ``duration_s`` (the tension feedback
+    engaged at the step of ``params``' ``engagement_time_s``, aligned to this path's step by
+    :func:`sim.engagement.engagement_time`).
 
     Parameters
     ----------
@@ -293,9 +301,11 @@ def integrate_fixed(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
     bank = state_bank(x0)
     signals = np.zeros(2, SIGNALS.dtype)
     log = event_log()
+    t_e = float(params[0]["engagement_time_s"])
+    engage_step = int(round(t_e / dt)) if t_e > 0.0 else -1
     steps, completed = _fixed_loop(
         bank.records, bank.floats, signals, signals.view(np.float64).reshape(2, len(SIGNALS)),
-        params, tension, exc.compiled(), noise.compiled(), dt, n_steps, stride,
+        params, tension, exc.compiled(), noise.compiled(), dt, n_steps, stride, engage_step,
         CHANNEL_SOURCE_INDEX, out,
         DETECTOR_FLAGS.zeros(), log)
     rows = n_out + 1 if completed else (steps - 1) // stride + 1
@@ -319,6 +329,14 @@ def derivative(t: float, x: np.ndarray, params: np.ndarray, tension_gains: np.nd
              signals[0])
 
 
+@njit(cache=True)
+def engage_records(x: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
+                   signals: np.ndarray) -> None:
+    """:func:`sim.components.controller.engage` called from Python (records as arrays of
+    one, as for :func:`derivative`)."""
+    engage(x[0], params[0], tension_gains[0], signals[0])
+
+
 def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
                         exc: Excitation, noise: MeasurementNoise, duration_s: float,
                         output_rate_hz: float, rtol: float) -> RawRun:
@@ -326,7 +344,9 @@ def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
 
     Events are detected on the output grid only (coarser than the fixed path's per-step
     detection). The states of absent sensor and spool elements (constant) are left out of the
-    integration (:func:`sim.layout.present_states`).
+    integration (:func:`sim.layout.present_states`). With an engagement phase, [0, t_e] and
+    [t_e, T] are integrated separately and the tension feedback engaged between them (the
+    output sample at t_e is the engaged one, as on the fixed path).
     """
     n_out, _, _ = output_grid(duration_s, output_rate_hz, 1.0 / output_rate_hz)
     t_end = n_out / output_rate_hz
@@ -344,18 +364,34 @@ def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
         derivative(t, x, params, tension, source, noise_spline, dx, signals)
         return dxv[active]
 
-    sol = solve_ivp(fun, (0.0, t_end), xv[active], method="DOP853", t_eval=time, rtol=rtol,
-                    atol=rtol * state_scales(params)[active])
-    completed = bool(sol.success) and bool(np.all(np.isfinite(sol.y)))
-    out = np.zeros((sol.t.size, len(CHANNELS)))
+    atol = rtol * state_scales(params)[active]
+    t_e = float(params[0]["engagement_time_s"])
+    bounds = [0.0, t_e, t_end] if 0.0 < t_e < t_end else [0.0, t_end]
+    out = np.zeros((time.size, len(CHANNELS)))
     flags = DETECTOR_FLAGS.zeros()
     log = event_log()
-    for i, t in enumerate(sol.t):  # the output grid: channels and events
-        xv[active] = sol.y[:, i]
-        derivative(t, x, params, tension, source, noise_spline, dx, signals)
-        out[i] = np.concatenate((xv, sv))[CHANNEL_SOURCE_INDEX]
-        detect_at(t, x, signals, params, flags, log)
+    rows, nfev, completed, t_last = 0, 0, True, 0.0
+    for k, (t0, t1) in enumerate(zip(bounds[:-1], bounds[1:])):
+        last = k == len(bounds) - 2
+        grid = time[(time >= t0) & ((time <= t1) if last else (time < t1))]
+        sol = solve_ivp(fun, (t0, t1), xv[active], method="DOP853",
+                        t_eval=grid if last else np.append(grid, t1), rtol=rtol, atol=atol)
+        nfev += int(sol.nfev)
+        for i, t in enumerate(sol.t[:grid.size]):  # the output grid: channels and events
+            xv[active] = sol.y[:, i]
+            derivative(t, x, params, tension, source, noise_spline, dx, signals)
+            out[rows] = np.concatenate((xv, sv))[CHANNEL_SOURCE_INDEX]
+            detect_at(t, x, signals, params, flags, log)
+            rows += 1
+        t_last = float(sol.t[-1]) if sol.t.size else t0
+        completed = bool(sol.success) and bool(np.all(np.isfinite(sol.y)))
+        if not completed:
+            break
+        if not last:  # the state at t_e, its signals, the reset
+            xv[active] = sol.y[:, -1]
+            derivative(t1, x, params, tension, source, noise_spline, dx, signals)
+            engage_records(x, params, tension, signals)
     if not completed:
-        append(log, float(sol.t[-1]) if sol.t.size else 0.0, PlantEvent.NON_FINITE)
-    return _raw_run(out, bank.records[STATE:STATE + 1].copy(), float(sol.t[-1]),
-                    int(sol.nfev), completed, log, float("nan"))
+        append(log, t_last, PlantEvent.NON_FINITE)
+    return _raw_run(out[:rows], bank.records[STATE:STATE + 1].copy(), t_last, nfev,
+                    completed, log, float("nan"))

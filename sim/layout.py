@@ -30,7 +30,12 @@ from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.dimensioning import G, cable_stiffness, dimension, static_cable_force
 from hcctrl.units import PA_PER_BAR
 from sim.components.valve import orifice_shape
-from sim.equilibrium import Equilibrium, controller_static_force, orifice_gain
+from sim.equilibrium import (
+    Equilibrium,
+    controller_static_force,
+    orifice_gain,
+    rope_weight_estimate,
+)
 from sim.records import Layout, compiled_sources_fingerprint, count, real, switch, table
 
 PARAMETERS = Layout("plant parameter", (
@@ -49,7 +54,8 @@ PARAMETERS = Layout("plant parameter", (
     real("load_dry_mass_kg", "M_lo (weight)"),
     real("buoyancy_N", "rho V_disp g"),
     real("drag_half_rho_cd_a", "1/2 rho C_d A_p (6.5) [kg/m]"),
-    real("cable_mass_per_length_kg_m", "mu, lumped with the load"),
+    real("cable_mass_per_length_kg_m", "mu, lumped with the load (inertia)"),
+    real("cable_weight_per_length_kg_m", "w, the rope's true submerged weight per length [kg/m]"),
     real("ea_N", "EA"),
     real("length0_m", "L(0)"),
     real("winch_speed_m_s", "payout speed after the ramp"),
@@ -95,6 +101,10 @@ PARAMETERS = Layout("plant parameter", (
     real("bypass_opening_time_s", "first-order opening time of the bypass"),
     # controller (6.1, section 6.7)
     real("kp", "K_p [m/m]"),
+    real("engagement_time_s", "t_e: the tension feedback engages here, on a step (0 = engaged "
+                              "from t = 0)"),
+    real("rope_weight_estimate_kg_m", "w^, the submerged rope weight per length the set point "
+                                      "believes [kg/m]"),
     real("force_reference_rate", "1/T_f of the tracked static force (drift remedy), 0 = none"),
     real("integral_leak_rate", "1/T_a of the force-error integral (drift remedy), 0 = none"),
     real("spool_offset_m", "added to the controller output (linearisation input), 0 in runs"),
@@ -137,6 +147,10 @@ STATES = Layout("state", (
                                "dt with its leak [m]"),
     real("bypass_opening", "opening of the fallback bypass valve, 0..1"),
     real("force_estimate_N", "F^_c0, the static force the tension feedback tracks [N]"),
+    real("tension_engaged", "0 during the P-only engagement phase, 1 once the tension feedback "
+                            "is engaged (a mode: constant between resets)"),
+    real("engagement_sum_N_s", "int (F_c - the set point's payout part) dt of the engagement "
+                               "phase [N s]"),
     real("w_hp", "heave-filter state w [m s^2] (constant 0 without the filter)"),
     real("w_hp_dot", "heave-filter state w' [m s] (constant 0 without the filter)"),
     real("x_v", "position of the dynamic spool [m] (constant without spool dynamics)"),
@@ -185,6 +199,7 @@ CHANNEL_SOURCES: tuple[tuple[str, str], ...] = (
     ("supply_pressure_Pa", "p_s"),
     ("swashplate_fraction", "swashplate_fraction"),
     ("cable_force_set_point_N", "cable_force_set_point_N"),
+    ("static_force_estimate_N", "force_estimate_N"),
 )
 CHANNELS: tuple[str, ...] = tuple(name for name, _ in CHANNEL_SOURCES)
 # where each channel comes from in the vector [state floats, signal floats]
@@ -241,8 +256,8 @@ def tension_gains(gains: ControllerGains, table: TensionGainTable | None) -> np.
     return record
 
 
-def plant_parameters(config: Config, gains: ControllerGains,
-                     equilibrium: Equilibrium) -> np.ndarray:
+def plant_parameters(config: Config, gains: ControllerGains, equilibrium: Equilibrium,
+                     engagement_time_s: float = 0.0) -> np.ndarray:
     """Model coefficients for ``config`` with the numeric controller ``gains``.
 
     Parameters
@@ -252,6 +267,9 @@ def plant_parameters(config: Config, gains: ControllerGains,
         K_p and the drift remedy's rates (the tension gains: :func:`tension_gains`).
     equilibrium : Equilibrium
         ``sim.equilibrium.static_equilibrium(config, gains)`` (the cable geometry's reference).
+    engagement_time_s : float
+        t_e, when the tension feedback engages after its P-only engagement phase
+        (:func:`sim.engagement.engagement_time`); 0 = engaged from t = 0.
 
     Returns
     -------
@@ -287,6 +305,7 @@ def plant_parameters(config: Config, gains: ControllerGains,
         drag_half_rho_cd_a=0.5 * load.water_density_kg_m3 * load.drag_coefficient
         * load.projected_area_m2,
         cable_mass_per_length_kg_m=cable.mass_per_length_kg_m,
+        cable_weight_per_length_kg_m=cable.submerged_weight_kg_m,
         ea_N=cable.ea_N,
         length0_m=cable.length_m,
         winch_speed_m_s=config.winch.speed_m_s,
@@ -327,6 +346,8 @@ def plant_parameters(config: Config, gains: ControllerGains,
                                                    sim.orifice_transition_Pa),
         bypass_opening_time_s=sup.bypass_opening_time_s,
         kp=gains.kp,
+        engagement_time_s=engagement_time_s,
+        rope_weight_estimate_kg_m=rope_weight_estimate(config),
         force_reference_rate=gains.force_reference_rate,
         integral_leak_rate=gains.integral_leak_rate,
         spool_offset_m=0.0,
@@ -359,11 +380,14 @@ def replaced(params: np.ndarray, **changes: float | bool) -> np.ndarray:
     return copy
 
 
-def initial_state(config: Config, equilibrium: Equilibrium) -> np.ndarray:
+def initial_state(config: Config, equilibrium: Equilibrium,
+                  engagement_time_s: float = 0.0) -> np.ndarray:
     """The static equilibrium as one :data:`STATES` record (shape (1,)): energy integrators at
     0, the controller's tracked static force at the value it believes, the dynamic spool at
-    its equilibrium opening."""
+    its equilibrium opening; the tension feedback engaged unless an engagement phase
+    (``engagement_time_s`` > 0) comes first."""
     x0 = STATES.zeros()
+    x0["tension_engaged"] = 0.0 if engagement_time_s > 0.0 else 1.0
     x0["x_p"] = equilibrium.piston_m
     x0["p_a1"], x0["p_a2"] = equilibrium.p_a1_Pa, equilibrium.p_a2_Pa
     x0["p_p1"], x0["p_p2"] = equilibrium.p_p1_Pa, equilibrium.p_p2_Pa
@@ -384,6 +408,7 @@ def state_scales(params: np.ndarray) -> np.ndarray:
         scale[name] = pressure
     scale["tension_integral_m"] = p["half_stroke_m"]  # a reference shift [m]
     scale["force_estimate_N"] = max(p["static_cable_force_N"], 1.0)
+    scale["engagement_sum_N_s"] = scale["force_estimate_N"] * max(p["engagement_time_s"], 1.0)
     scale["x_v"] = scale["v_v"] = p["spool_max_m"]
     omega_c = p["highpass_omega_rad_s"]
     if omega_c > 0.0:  # w ~ z / w_c^2 and w' ~ z / w_c for a 1 m heave
@@ -396,9 +421,12 @@ def state_scales(params: np.ndarray) -> np.ndarray:
 def present_states(params: np.ndarray) -> np.ndarray:
     """Which states can move (bool vector in :data:`STATES` order): those of an absent heave
     filter or spool dynamics stay constant, and the reference path leaves them out of the
-    integration so that they do not dilute solve_ivp's RMS error norm."""
+    integration so that they do not dilute solve_ivp's RMS error norm; so does the
+    engagement's mode (changed only by its reset) and, without an engagement phase, its sum."""
     p = params[0]
     present = np.ones(len(STATES), dtype=bool)
     present[[STATES.index("w_hp"), STATES.index("w_hp_dot")]] = p["highpass_omega_rad_s"] > 0.0
     present[[STATES.index("x_v"), STATES.index("v_v")]] = p["spool_omega_rad_s"] > 0.0
+    present[STATES.index("tension_engaged")] = False  # a mode, set by the engagement's reset
+    present[STATES.index("engagement_sum_N_s")] = p["engagement_time_s"] > 0.0
     return present

@@ -4,14 +4,17 @@ The run is judged as one window by :func:`sim.judge.judge_window`: statistics ov
 window [``analysis_start_s``, end] (after the ramp-in transient), events, end-stop hits and
 snap loads over the whole run, stability and operability against the run's ``[criteria]``
 (the rules are in :mod:`sim.judge`). :class:`Metrics` adds what belongs to the run as a whole:
-its energy audit, duration, completion and cost.
+its energy audit, duration, completion and cost, and the engagement transient of its tension
+feedback (:mod:`sim.engagement`).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Mapping
 
+from sim.engagement import engagement_transient
 from sim.judge import Judgement, judge_window, judgement_fields
 from sim.spectra import analysis_window
 
@@ -38,6 +41,16 @@ class Metrics(Judgement):
     wall_time_s : float
     energy_J : mapping
         The energy audit [J].
+    engagement_time_s : float
+        t_e, when the tension feedback engaged [s] (0: from t = 0; NaN, null in JSON, without
+        tension feedback, as the other engagement fields); :mod:`sim.engagement`.
+    static_force_estimate_N, static_force_estimate_error_N : float
+        F^_c0 the tension feedback engaged with, and its error against the true static force
+        at t = 0 [N].
+    engagement_piston_peak_m, engagement_load_drift_m : float
+        Largest slow excursion (moving average over ``controller.engagement_average_s``)
+        after engagement of the piston and of the load from its quasi-static path [m]
+        (:func:`sim.engagement.engagement_transient`).
     """
 
     energy_balance_error: float
@@ -47,6 +60,11 @@ class Metrics(Judgement):
     steps: int
     wall_time_s: float
     energy_J: Mapping[str, float] = field(default_factory=dict)
+    engagement_time_s: float = math.nan
+    static_force_estimate_N: float = math.nan
+    static_force_estimate_error_N: float = math.nan
+    engagement_piston_peak_m: float = math.nan
+    engagement_load_drift_m: float = math.nan
 
 
 def compute_metrics(result: SimulationResult) -> Metrics:
@@ -63,7 +81,14 @@ def compute_metrics(result: SimulationResult) -> Metrics:
         The analysis window judged by :func:`sim.judge.judge_window`, and the run's audit.
     """
     judgement = judge_window(result, analysis_window(result))
-    return Metrics(**judgement_fields(judgement),
+    transient = engagement_transient(result)
+    engaged = {} if transient is None else dict(
+        engagement_time_s=transient.engagement_time_s,
+        static_force_estimate_N=transient.force_estimate_N,
+        static_force_estimate_error_N=transient.force_error_N,
+        engagement_piston_peak_m=transient.piston_peak_m,
+        engagement_load_drift_m=transient.load_drift_m)
+    return Metrics(**judgement_fields(judgement), **engaged,
                    energy_balance_error=float(result.energy_balance_error),
                    analysis_start_s=float(result.analysis_start_s),
                    duration_s=float(result.time_s[-1]),

@@ -73,18 +73,18 @@ def stored_energy(t: float, x: np.record, p: np.record, z_tip: float, v_tip: flo
                   out: np.record) -> None:
     """Stored energies [J] (:data:`sim.layout.STORED_ENERGIES`), filled into ``out``.
 
-    Kinetic: sheave (earth frame, v_p + z_tip') and load; potential: sheave weight and the
-    load's submerged weight (buoyancy included); cable strain 1/2 K_c dL+^2; gas; oil
-    compression in both chambers and the supply line; end-stop contact strain.
+    Kinetic: sheave (earth frame, v_p + z_tip') and load with the lumped cable mass;
+    potential: sheave weight and the submerged weight of load and cable (buoyancy included);
+    cable strain 1/2 K_c dL+^2; gas; oil compression in both chambers and the supply line;
+    end-stop contact strain.
     """
     g = p.g
     m_t = p.sheave_mass_kg
     x_p, v_p, z_lo, v_lo = x.x_p, x.v_p, x.z_lo, x.v_lo
     payout, _, _ = winch_payout(t, p.winch_speed_m_s, p.payout_max_m, p.winch_ramp_s)
     length = p.length0_m + payout
-    mu = p.cable_mass_per_length_kg_m
-    m_load = p.load_mass_kg + mu * length
-    weight = (p.load_dry_mass_kg + mu * length) * g - p.buoyancy_N
+    m_load = p.load_mass_kg + p.cable_mass_per_length_kg_m * length
+    weight = (p.load_dry_mass_kg + p.cable_weight_per_length_kg_m * length) * g - p.buoyancy_N
     v_s = v_p + v_tip
     out.kinetic = 0.5 * m_t * v_s * v_s + 0.5 * m_load * v_lo * v_lo
     out.potential = m_t * g * (x_p + z_tip) + weight * z_lo

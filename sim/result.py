@@ -52,11 +52,17 @@ class SimulationResult:
     config : Config
     gains : ControllerGains
     analysis_start_s : float
-        Start of the analysis window (``sim.transient_s``) [s].
+        Start of the analysis window [s]: ``sim.transient_s`` after the tension feedback
+        engages (``engagement_time_s``).
     integrator : str
         "fixed" (RK4 fast path) or "reference" (solve_ivp).
     step_s : float
         The integration step actually used (fixed path) [s]; it divides the output interval.
+    tension_feedback : bool
+        The run had tension feedback (gains or a gain table with K_I or K_P > 0).
+    engagement_time_s : float
+        t_e, when the tension feedback engaged after its P-only engagement phase
+        (:mod:`sim.engagement`) [s]; 0 = engaged from t = 0 (or no tension feedback).
     """
 
     time_s: np.ndarray
@@ -73,3 +79,5 @@ class SimulationResult:
     analysis_start_s: float
     integrator: str = "fixed"
     step_s: float = float("nan")
+    tension_feedback: bool = False
+    engagement_time_s: float = 0.0

@@ -17,13 +17,14 @@ import time as _time
 import numpy as np
 from scipy.optimize import brentq
 
-from hcctrl.config import MIN_CABLE_LENGTH_M, Config
+from hcctrl.config import MIN_CABLE_LENGTH_M, Config, check_engagement_fits
 from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.errors import ConfigError
 from hcctrl.tip_motion import TipMotion
 from sim.components.mechanics import winch_payout
 from sim.components.sensor import measurement_noise
 from sim.energy import energy_audit
+from sim.engagement import engagement_time, has_engagement_phase
 from sim.equilibrium import static_equilibrium
 from sim.events import CABLE_MIN_LENGTH, Event, plant_event, suppressed_events
 from sim.excitation import Excitation, excitation, tip_at
@@ -56,16 +57,22 @@ def series_bytes(config: Config, integrator: str | None = None) -> int:
     return (n_out + 1) * floats * 8
 
 
-def check_run_size(config: Config, integrator: str | None = None) -> None:
-    """Refuse a run that cannot finish in reasonable time or memory (module docstring).
+def check_run_size(config: Config, integrator: str | None = None,
+                   tension_feedback: bool = False) -> None:
+    """Refuse a run that cannot finish in reasonable time or memory (module docstring), or
+    whose tension feedback would engage too late to leave an analysis window
+    (:func:`hcctrl.config.check_engagement_fits`).
 
     Raises
     ------
     ConfigError
         More than :data:`MAX_STEPS` steps (names ``sim.dt_s``), or more than
-        :data:`MAX_SERIES_BYTES` of time series (names ``sim.output_rate_hz``).
+        :data:`MAX_SERIES_BYTES` of time series (names ``sim.output_rate_hz``), or a run too
+        short for its engagement phase (names ``sim.duration_s``).
     """
     sim = config.sim
+    if has_engagement_phase(config, tension_feedback):
+        check_engagement_fits(config)
     n_out, stride, _ = output_grid(sim.duration_s, sim.output_rate_hz, sim.dt_s)
     if (integrator or sim.integrator) == "fixed" and n_out * stride > MAX_STEPS:
         raise ConfigError("sim.dt_s", sim.dt_s,
@@ -133,20 +140,23 @@ def run_simulation(config: Config, gains: ControllerGains, tip: TipMotion | None
     Raises
     ------
     ConfigError
-        A run too long or too large to compute (:func:`check_run_size`), before any work.
+        A run too long or too large to compute, or too short for its engagement phase
+        (:func:`check_run_size`), before any work.
     """
     method = integrator or config.sim.integrator
-    check_run_size(config, method)
+    feedback = has_tension_feedback(gains, gain_table)
+    check_run_size(config, method, feedback)
     if tip is None:
         tip = _default_tip(config)
     sim = config.sim
     t_short = time_to_min_length(config)
     duration = min(sim.duration_s, t_short)
     equilibrium = static_equilibrium(config, gains)
-    params = plant_parameters(config, gains, equilibrium)
+    t_e = engagement_time(config, feedback)
+    params = plant_parameters(config, gains, equilibrium, t_e)
     tension = tension_gains(gains, gain_table)
     exc = excitation(tip, sim.ramp_s)
-    x0 = initial_state(config, equilibrium)
+    x0 = initial_state(config, equilibrium, t_e)
     noise = measurement_noise(config.sensor, sim.duration_s)
     start = _time.perf_counter()
     if method == "reference":
@@ -163,12 +173,19 @@ def run_simulation(config: Config, gains: ControllerGains, tip: TipMotion | None
                              f"= {config.winch.speed_m_s:g} m/s from {config.cable.length_m:g} "
                              "m); the run ends here")
     return _package(config, gains, float(params[0]["static_cable_force_N"]), params, exc, x0, raw,
-                    wall, method, ended)
+                    wall, method, ended, feedback)
+
+
+def has_tension_feedback(gains: ControllerGains, gain_table: TensionGainTable | None) -> bool:
+    """K_I or K_P > 0 in the gains, or anywhere in the gain table that replaces them."""
+    if gain_table is None:
+        return gains.has_tension_feedback
+    return any(k > 0.0 for k in (*gain_table.integral_gains, *gain_table.proportional_gains))
 
 
 def _package(config: Config, gains: ControllerGains, f_c0: float, params: np.ndarray,
              exc: Excitation, x0: np.ndarray, raw: RawRun, wall: float, method: str,
-             ended: Event | None) -> SimulationResult:
+             ended: Event | None, feedback: bool) -> SimulationResult:
     rate = config.sim.output_rate_hz
     n = raw.output.shape[0]
     time_s = np.arange(n) / rate
@@ -182,12 +199,14 @@ def _package(config: Config, gains: ControllerGains, f_c0: float, params: np.nda
                          tip_hv(raw.final_time_s))
     events = _events(raw, f_c0) + ((ended,) if ended else ())
     completed = raw.completed and ended is None
+    t_e = float(params[0]["engagement_time_s"])
     return SimulationResult(
         time_s=time_s, series=series, events=events, energy=audit.as_dict(),
         energy_balance_error=audit.relative_error if raw.completed else math.nan,
         steps=raw.steps, wall_time_s=wall, completed=completed,
         static_cable_force_N=f_c0, config=config, gains=gains,
-        analysis_start_s=config.sim.transient_s, integrator=method, step_s=raw.step_s)
+        analysis_start_s=t_e + config.sim.transient_s, integrator=method, step_s=raw.step_s,
+        tension_feedback=feedback, engagement_time_s=t_e)
 
 
 def _events(raw: RawRun, f_c0: float) -> tuple[Event, ...]:

@@ -5,6 +5,12 @@ compensation of the measured heave (first-order prediction z + tau z').
 :func:`control_law` is the controller's block in :func:`sim.plant.evaluate`: measured heave and
 cable force in, spool command out; it integrates the tension feedback's two states (the
 integral term and the tracked static force of the drift remedy, :mod:`hcctrl.controller`).
+
+Engagement phase (``controller.static_force_estimate = "measured"``, :mod:`sim.engagement`):
+until t_e the controller runs P-only (the tension terms off) and integrates the measured cable
+force less the payout part of its set point; :func:`engage` then sets F^_c0 to that mean and
+starts the integral term at -K_P e(t_e), so that the reference shift is continuous
+(bumpless).
 """
 
 from __future__ import annotations
@@ -80,20 +86,21 @@ def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2:
                     p: np.record) -> float:
     """The tension feedback's set point [N]: the cable force that carries the load along the
     winch's payout profile, (6.4) without waves. The static F_c0(L) = F_c0(0) + mu g payout
-    (the submerged weight grows with the cable paid out); the drag (6.5) at the load's
+    (the submerged weight grows with the cable paid out, at the rope weight w^ the controller
+    believes, ``controller.rope_weight_estimate_kg_m``); the drag (6.5) at the load's
     quasi-static speed, the payout speed plus the rate at which the new cable stretches,
     d(F_c0 L / EA)/dt = (F_c0 + mu g L) payout' / EA; and the inertia of the load and the
     lumped cable during the winch's ramps. Without the last two the integral term would
     drive the sheave to pull the cable in as the winch pays it out: at a payout speed v an
     error dF moves the sheave by dF / (2 dD/dv) per second (a neutral mode of force control).
     """
-    mu = p.cable_mass_per_length_kg_m
+    w = p.rope_weight_estimate_kg_m  # the believed submerged weight per length
     g = p.g
     length = p.length0_m + payout_m
-    static = p.static_cable_force_N + mu * g * payout_m
-    load_speed = payout_speed_m_s * (1.0 + (static + mu * g * length) / p.ea_N)
+    static = p.static_cable_force_N + w * g * payout_m
+    load_speed = payout_speed_m_s * (1.0 + (static + w * g * length) / p.ea_N)
     return (static + morison_drag(p.drag_half_rho_cd_a, -load_speed)
-            - (p.load_mass_kg + mu * length) * payout_accel_m_s2)
+            - (p.load_mass_kg + p.cable_mass_per_length_kg_m * length) * payout_accel_m_s2)
 
 
 @njit(cache=True)
@@ -116,15 +123,23 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
     spool as the bypass opens (section 6.8.2); no active cylinder, no command.
     """
     z_m, v_m = predicted_heave(measured[0], measured[1], measured[2], p.prediction_horizon_s)
-    f_set = force_set_point(cable.payout_m, cable.payout_speed_m_s,
-                            cable.payout_acceleration_m_s2, p) + x.force_estimate_N \
-        - p.static_cable_force_N
+    payout_part = force_set_point(cable.payout_m, cable.payout_speed_m_s,
+                                  cable.payout_acceleration_m_s2, p) - p.static_cable_force_N
+    f_set = payout_part + x.force_estimate_N
     force_error = cable.force_N - f_set
-    k_i, k_pt = gains_at(cable.length_m, tension)
-    x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
-    dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
-                                                p.integral_leak_rate)
-    dx.force_estimate_N = p.force_reference_rate * force_error
+    if x.tension_engaged > 0.5:
+        k_i, k_pt = gains_at(cable.length_m, tension)
+        x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
+        dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
+                                                    p.integral_leak_rate)
+        dx.force_estimate_N = p.force_reference_rate * force_error
+        dx.engagement_sum_N_s = 0.0
+    else:  # the engagement phase: P only, averaging the static force of t = 0
+        x_d = -0.5 * z_m
+        dx.tension_integral_m = 0.0
+        dx.force_estimate_N = 0.0
+        dx.engagement_sum_N_s = cable.force_N - payout_part
+    dx.tension_engaged = 0.0
     sig.piston_reference_m = x_d
     sig.cable_force_set_point_N = f_set
     if not p.active_enabled:
@@ -133,3 +148,20 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
     feedforward = -0.5 * p.velocity_feedforward_gain * v_m
     return (1.0 - bypass_opening) * spool_command(p.kp, x_d, x.x_p, p.spool_max_m,
                                                   p.spool_offset_m + feedforward)
+
+
+@njit(cache=True)
+def engage(x: np.record, p: np.record, tension: np.record, sig: np.record) -> None:
+    """Engage the tension feedback at t_e (state ``x`` at t_e, ``sig`` its signals), in place.
+
+    F^_c0 becomes the mean of the engagement phase, int_0^t_e (F_c - payout part) dt / t_e:
+    the static force at t = 0, to which the set point adds the payout part. The integral term
+    starts at -K_P e(t_e), e = F_c - F_set with the new F^_c0, so that the reference shift
+    x_t = -I - K_P e is 0 on both sides of t_e (bumpless).
+    """
+    payout_part = sig.cable_force_set_point_N - x.force_estimate_N
+    x.force_estimate_N = x.engagement_sum_N_s / p.engagement_time_s
+    error = sig.cable_force_N - (payout_part + x.force_estimate_N)
+    _, k_pt = gains_at(sig.cable_length_m, tension)
+    x.tension_integral_m = -k_pt * error
+    x.tension_engaged = 1.0

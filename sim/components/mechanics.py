@@ -150,7 +150,8 @@ def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
     k_rate = -p.ea_N * v_w / (length * length)
     stretch = max(elongation, 0.0)
     dx.energy_winch_work = (-f_c * v_w + 0.5 * k_rate * stretch * stretch
-                            + 0.5 * mu * v_w * x.v_lo * x.v_lo + mu * v_w * p.g * x.z_lo)
+                            + 0.5 * mu * v_w * x.v_lo * x.v_lo
+                            + p.cable_weight_per_length_kg_m * v_w * p.g * x.z_lo)
     sig.winch_payout_m = payout
     sig.cable_length_m = length
     sig.cable_force_N = f_c
@@ -188,12 +189,13 @@ def sheave(x: np.record, p: np.record, f_c: float, f_passive: float, f_active: f
 
 @njit(cache=True, inline="always")
 def load(x: np.record, p: np.record, f_c: float, length_m: float, dx: np.record) -> None:
-    """The load (6.4)-(6.5): cable force, submerged weight and Morison drag; the cable's mass
-    lumped with the load, proportional to L."""
+    """The load (6.4)-(6.5): cable force, submerged weight and Morison drag; the cable lumped
+    with the load, proportional to L: its mass in the inertia, its submerged weight in the
+    weight."""
     v_lo = x.v_lo
-    mu = p.cable_mass_per_length_kg_m
-    m_load = p.load_mass_kg + mu * length_m
-    weight = (p.load_dry_mass_kg + mu * length_m) * p.g - p.buoyancy_N
+    m_load = p.load_mass_kg + p.cable_mass_per_length_kg_m * length_m
+    weight = (p.load_dry_mass_kg + p.cable_weight_per_length_kg_m * length_m) * p.g \
+        - p.buoyancy_N
     drag = morison_drag(p.drag_half_rho_cd_a, v_lo)
     dx.z_lo = v_lo
     dx.v_lo = (f_c - weight - drag) / m_load

@@ -1,0 +1,216 @@
+"""The engagement phase of the tension feedback in the nonlinear plant (issue 14 §2).
+
+With ``controller.static_force_estimate = "measured"`` a run with tension feedback is P-only
+for ``controller.engagement_average_s``, averages the measured cable force less the payout part
+of its set point, and engages bumpless with F^_c0 = that mean (:mod:`sim.engagement`,
+:func:`sim.components.controller.engage`). Tested as physics: the phase is exactly the P loop
+(6.1); the reference shift is continuous at t_e; the mean measures the static force of t = 0
+(6.4) during a payout, and a rope-weight error enters it as the closed form says; both
+integrators engage alike; the slow transient after a static-force error agrees with the
+linear drift peaks of :mod:`analysis.tension_search`.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+import analysis
+import sim
+from analysis.controller_resolution import resolved_position_gain
+from analysis.servo import linearize_servo
+from analysis.tension_feedback import DriftLoading, tension_design_at
+from hcctrl.app.runs import verification_run
+from hcctrl.config import load_config
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G, static_cable_force
+from hcctrl.errors import ConfigError
+from sim.engagement import quasi_static_load_path
+from sim.metrics import compute_metrics
+
+BASE = load_config(None, [])
+CALM = {"sea.kind": "regular", "vessel.motion": "prescribed", "vessel.heave_amplitude_m": 0.0}
+# the baseline's recommended design at 500 m (hcctrl design --json: K_I 1.005e-4, T_f 8 s,
+# T_a 512 s), held here so that the runs need no design
+K_I, T_F, T_A = 1.0054876870401295e-4, 8.0, 512.0
+DESIGN = {"controller.tension_integral_gain": K_I, "controller.force_reference_time_s": T_F,
+          "controller.integral_leak_time_s": T_A}
+SHORT = {"sim.duration_s": 40.0, "sim.ramp_s": 5.0, "sim.transient_s": 5.0,
+         "controller.engagement_average_s": 20.0}
+
+
+@functools.lru_cache(maxsize=None)
+def _run(items: tuple, integrator: str = "fixed") -> sim.SimulationResult:
+    config = BASE.replace(**dict(items))
+    return sim.run_simulation(config, analysis.resolve_controller(config), integrator=integrator)
+
+
+def run(integrator: str = "fixed", **overrides) -> sim.SimulationResult:
+    return _run(tuple(sorted(overrides.items())), integrator)
+
+
+def test_the_engagement_phase_is_the_p_loop_until_t_e():
+    """(6.1): before t_e the tension terms are off, so the run is the P-only run sample for
+    sample; from t_e on it differs (the tension feedback acts)."""
+    engaged = run(**SHORT, **DESIGN)
+    p_only = run(**SHORT)
+    t_e = engaged.engagement_time_s
+    assert t_e == pytest.approx(20.0)
+    before = engaged.time_s < t_e
+    for channel in ("piston_position_m", "load_position_m", "cable_force_N", "p_a1_Pa"):
+        np.testing.assert_allclose(engaged.series[channel][before],
+                                   p_only.series[channel][before], rtol=1e-12, atol=1e-12)
+    after = engaged.time_s > t_e + 5.0
+    assert not np.allclose(engaged.series["piston_reference_m"][after],
+                           p_only.series["piston_reference_m"][after], rtol=0, atol=1e-6)
+    assert engaged.analysis_start_s == pytest.approx(t_e + SHORT["sim.transient_s"])
+
+
+def test_engagement_is_bumpless_the_reference_shift_is_continuous_at_t_e():
+    """x_t = -K_I-integral - K_P e is 0 before t_e (P-only) and starts at 0 after it: the
+    integral state starts at -K_P e(t_e). With K_P > 0 and the wave force error at t_e
+    a step of K_P e would show; the shift is 0 at t_e and grows smoothly."""
+    k_pt = 1.0e-6  # m/N: a step K_P e(t_e) of ~0.2 mm at the ~200 N force error there
+    r = run(**SHORT, **DESIGN, **{"controller.tension_proportional_gain": k_pt,
+                                  "sea.kind": "irregular"})
+    s = r.series
+    shift = s["piston_reference_m"] + 0.5 * s["tip_heave_m"]  # ideal sensor: x_d = -z/2 + x_t
+    i_e = int(np.searchsorted(r.time_s, r.engagement_time_s - 1e-9))
+    error = s["cable_force_N"][i_e] - s["cable_force_set_point_N"][i_e]
+    assert abs(k_pt * error) > 1e-4  # a bump would have been visible
+    assert np.all(shift[:i_e] == 0.0)
+    assert abs(shift[i_e]) < 1e-9
+    # one output interval later: x_t = -K_P (e - e(t_e)) - int K_I e dt (trapezoid), not the
+    # -K_P e of a controller that did not start its integral at -K_P e(t_e)
+    later = s["cable_force_N"][i_e + 1] - s["cable_force_set_point_N"][i_e + 1]
+    dt = 1.0 / BASE.sim.output_rate_hz
+    expected = -k_pt * (later - error) - K_I * dt * 0.5 * (error + later)
+    assert shift[i_e + 1] == pytest.approx(expected, rel=0.05)
+    unbumped = -k_pt * later - K_I * dt * 0.5 * (error + later)
+    assert abs(shift[i_e + 1] - expected) < 0.2 * abs(unbumped - expected)
+
+
+ROPE = {"cable.mass_per_length_kg_m": 38.51, "cable.submerged_mass_per_length_kg_m": 33.59,
+        "cable.ea_N": 4.055e8, "winch.speed_m_s": 0.5, **CALM}  # examples/steel_wire_rope.toml
+
+
+def test_the_mean_measures_the_static_force_of_t_0_during_a_payout():
+    """(6.4): the static force grows with the rope paid out (w g payout); the mean of the
+    cable force less the set point's payout part over the engagement phase, taken while the
+    winch starts and pays out, is F_c0 at t = 0: its error is < 2 % of what the plain mean of
+    the cable force would be off (the rope paid out meanwhile and the inertia of the winch's
+    start), the rest is the cable-load oscillation the start leaves."""
+    r = run(**SHORT, **DESIGN, **ROPE)
+    m = compute_metrics(r)
+    before = r.time_s < r.engagement_time_s
+    plain = float(np.mean(r.series["cable_force_N"][before])) - static_cable_force(r.config)
+    assert abs(plain) > 1.5e3
+    assert abs(m.static_force_estimate_error_N) < 0.02 * abs(plain)
+
+
+def test_a_rope_weight_error_biases_the_mean_by_the_closed_form():
+    """With the controller believing w^ != w (``controller.rope_weight_estimate_kg_m``), the
+    set point's payout part is w^ g payout, so the estimate moves by (w - w^) g mean(payout)
+    over [0, t_e] against the same run with the true weight: within 1 %."""
+    believed = 1.05 * 33.59
+    r = run(**SHORT, **DESIGN, **ROPE, **{"controller.rope_weight_estimate_kg_m": believed})
+    exact = compute_metrics(run(**SHORT, **DESIGN, **ROPE)).static_force_estimate_error_N
+    before = r.time_s < r.engagement_time_s
+    expected = (33.59 - believed) * G * float(np.mean(r.series["winch_payout_m"][before]))
+    shift = compute_metrics(r).static_force_estimate_error_N - exact
+    assert shift == pytest.approx(expected, rel=0.01)
+
+
+def test_both_integrators_engage_alike():
+    """solve_ivp integrates [0, t_e] and [t_e, T] with the reset between: the estimate at t_e
+    and the engaged motion agree with the fixed RK4 path (to its truncation error)."""
+    short = {**SHORT, **DESIGN, **CALM, "winch.speed_m_s": 0.5, "sim.duration_s": 30.0,
+             "controller.engagement_average_s": 10.0}
+    fixed, ref = run(**short), run("reference", **short)
+    assert ref.engagement_time_s == fixed.engagement_time_s == pytest.approx(10.0)
+    i_e = int(round(10.0 * BASE.sim.output_rate_hz))
+    estimate = fixed.series["static_force_estimate_N"]
+    assert ref.series["static_force_estimate_N"][i_e] == pytest.approx(estimate[i_e], abs=0.05)
+    assert estimate[i_e] != estimate[i_e - 1]  # the sample at t_e is the engaged one
+    # the load to 1e-5 m; the piston's stick-slip (Karnopp friction, section 6.3) chatters
+    # differently on the two paths at the 1 mm level, its slow transient agrees
+    np.testing.assert_allclose(ref.series["load_position_m"], fixed.series["load_position_m"],
+                               rtol=0, atol=1e-5)
+    a, b = compute_metrics(fixed), compute_metrics(ref)
+    assert b.engagement_piston_peak_m == pytest.approx(a.engagement_piston_peak_m, rel=1e-3)
+    assert b.engagement_load_drift_m == pytest.approx(a.engagement_load_drift_m, rel=1e-3)
+
+
+def test_load_mass_runs_engage_at_t_0_and_keep_the_window():
+    """"load-mass": today's controller, engaged from t = 0 on the believed load mass; the
+    analysis window starts at sim.transient_s."""
+    r = run(**SHORT, **DESIGN, **{"controller.static_force_estimate": "load-mass"})
+    assert r.engagement_time_s == 0.0
+    assert r.analysis_start_s == pytest.approx(SHORT["sim.transient_s"])
+    shift = r.series["piston_reference_m"] + 0.5 * r.series["tip_heave_m"]
+    assert np.max(np.abs(shift[r.time_s < 10.0])) > 1e-4  # the tension terms act from the start
+
+
+def test_p_only_runs_have_no_engagement():
+    """Nothing engages without tension feedback: the transient keys are NaN (null in JSON)."""
+    m = compute_metrics(run(**SHORT))
+    assert math.isnan(m.engagement_piston_peak_m) and math.isnan(m.engagement_load_drift_m)
+    assert m.analysis_start_s == pytest.approx(5.0)
+
+
+def test_a_run_too_short_for_the_engagement_is_refused_naming_the_keys():
+    """Config validation: with tension feedback and the measured estimate the analysis window
+    starts sim.transient_s after the engagement; a run shorter than that is refused."""
+    with pytest.raises(ConfigError) as err:
+        BASE.replace(**DESIGN, **{"sim.duration_s": 100.0})
+    text = str(err.value)
+    for key in ("sim.duration_s", "controller.engagement_average_s", "sim.transient_s"):
+        assert key in text
+    # the plant refuses it too when the gains come from the design, not the config
+    gains = ControllerGains(kp=0.1, tension_integral_gain=K_I, force_reference_time_s=T_F,
+                            integral_leak_time_s=T_A, static_force_estimate="measured")
+    with pytest.raises(ConfigError, match="engagement_average_s"):
+        sim.run_simulation(BASE.replace(**{"sim.duration_s": 100.0}), gains)
+
+
+def test_simulate_json_reports_the_engagement_transient():
+    """``hcctrl simulate --json``: engagement_piston_peak_m and engagement_load_drift_m (and
+    the estimate) for a run with tension feedback."""
+    payload = verification_run(BASE.replace(**SHORT, **DESIGN)).payload()
+    for key in ("engagement_piston_peak_m", "engagement_load_drift_m", "engagement_time_s",
+                "static_force_estimate_N", "static_force_estimate_error_N"):
+        assert isinstance(payload[key], float) and math.isfinite(payload[key]), key
+    assert payload["engagement_time_s"] == pytest.approx(20.0)
+
+
+def test_quasi_static_load_path_is_the_payout_and_the_stretch_of_6_2():
+    """-payout less the growth of F_c0(L) L / EA: at rest 0, and for the baseline rod (no
+    rope weight) F_c0 dL / EA."""
+    payout = np.array([0.0, 100.0])
+    path = quasi_static_load_path(BASE, payout)
+    assert path[0] == 0.0
+    assert path[1] == pytest.approx(-100.0 - static_cable_force(BASE) * 100.0 / BASE.cable.ea_N)
+
+
+@pytest.mark.parametrize("mass_error_kg", [2.0, 4.0])
+def test_drift_after_a_static_force_error_agrees_with_the_linear_drift_peaks(mass_error_kg):
+    """The slow excursion after a static-force error dF (here a believed load mass off by a
+    few kg, engaged at t = 0 in calm water) against the linear design's drift peaks for the
+    same dF (analysis.tension_search: sup_t dF |s(t)| of the step response dF_c0 -> x_p,
+    z_lo): within 20 % (the nonlinear measure is a 60 s moving average, the linear one the
+    instantaneous peak; friction and the drag are in the plant only)."""
+    config = BASE.replace(**CALM, **DESIGN, **{
+        "controller.static_force_estimate": "load-mass", "sim.duration_s": 400.0,
+        "controller.load_mass_estimate_kg": BASE.load.mass_kg + mass_error_kg})
+    m = compute_metrics(sim.run_simulation(config, analysis.resolve_controller(config)))
+    loading = DriftLoading("load-mass", mass_error_kg * G, math.nan, 0.0, 0.0)
+    sea = BASE.replace(**DESIGN)  # the drift responses do not depend on the sea
+    point = tension_design_at(sea, linearize_servo(sea), resolved_position_gain(sea),
+                              length_m=500.0, fixed={"k_i": K_I, "k_pt": 0.0, "t_f": T_F,
+                                                     "t_a": T_A}, loading=loading)
+    assert point.status == "ok"
+    assert m.engagement_piston_peak_m == pytest.approx(point.drift_peak_m, rel=0.2)
+    assert m.engagement_load_drift_m == pytest.approx(point.load_drift_peak_m, rel=0.2)
