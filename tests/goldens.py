@@ -50,7 +50,8 @@ REGULAR = ("--set", "sea.kind=regular", "--set", "vessel.motion=prescribed")
 
 # (name, argv): the design of the baseline and of a regular sea, and short runs through every
 # path of the plant (irregular and regular seas, the reference integrator, tension feedback on a
-# wrong static force with the drift remedy, the sensing and spool options, the loss of supply
+# wrong static force with the drift remedy, engaged at t = 0 and after a measured engagement
+# phase, the sensing and spool options, the loss of supply
 # with the fallback, the passive and the active cylinder alone, a lowering with its gain table)
 RUNS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("design", ("design",)),
@@ -63,7 +64,14 @@ RUNS: tuple[tuple[str, tuple[str, ...]], ...] = (
         "simulate", *RUN_ARGS, "--set", "controller.tension_integral_gain=2e-5",
         "--set", "controller.tension_proportional_gain=1e-8",
         "--set", "controller.force_reference_time_s=20", "--set", "controller.integral_leak_time_s=20",
+        "--set", "controller.static_force_estimate=load-mass",
         "--set", "controller.load_mass_estimate_kg=99900")),
+    ("simulate tension feedback, measured estimate", (
+        "simulate", "--set", "sim.duration_s=60", "--set", "sim.transient_s=20",
+        "--set", "sim.ramp_s=10", "--set", "controller.engagement_average_s=20",
+        "--set", "controller.tension_integral_gain=1e-4",
+        "--set", "controller.force_reference_time_s=8", "--set", "controller.integral_leak_time_s=512",
+        "--set", "controller.load_mass_estimate_kg=105000")),
     ("simulate sensing and spool", (
         "simulate", *RUN_ARGS, "--set", "sensor.delay_s=0.1", "--set", "sensor.noise_std_m=0.0003",
         "--set", "sensor.sample_time_s=0.05",
@@ -289,7 +297,7 @@ if __name__ == "__main__":
     if names:
         old = {r["name"]: r for r in json.loads(GOLDENS.read_text())["runs"]}
         new = {r["name"]: r for r in fresh["runs"]}
-        fresh["runs"] = [new.get(name, old[name]) for name, _ in RUNS]
+        fresh["runs"] = [new[name] if name in new else old[name] for name, _ in RUNS]
         fresh["generated_by"] += f"; regenerated: {', '.join(sorted(names))}"
     GOLDENS.write_text(json.dumps(fresh, indent=1) + "\n")
     print(f"wrote {GOLDENS}", file=sys.stderr)
