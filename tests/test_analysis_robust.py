@@ -114,7 +114,8 @@ def test_worst_case_in_the_nonlinear_plant_nominal_gain_limit_cycles_robust_does
     orifice flows); the robust K_p keeps it quiet. With the baseline's 1 bar laminar orifice band and
     20 kN friction the nominal run is quiet too (measured: the band gives the valve a K_c > 0
     at null, damping (6.33) does not have) -- the linear worst case is conservative there."""
-    short = {"sim.duration_s": 40.0, "sim.ramp_s": 5.0, "sim.transient_s": 10.0}
+    short = {"sim.duration_s": 40.0, "sim.ramp_s": 5.0, "sim.transient_s": 10.0,
+             "controller.static_force_estimate": "load-mass"}  # engaged from t = 0
     sharp = {"friction.coulomb_N": 0.0, "sim.orifice_transition_bar": 0.01}
     worst = config.replace(**robust.worst.values, **short, **sharp)
     assert proportional_gain_for_margin(linearize_servo(worst)) == pytest.approx(

@@ -19,7 +19,10 @@ from hcctrl.app.sweep.scatter import ScatterTable, operable_share, peak_period
 from hcctrl.errors import ConfigError
 from sim.judge import operability
 
-SHORT = ["--set", "sim.duration_s=12", "--set", "sim.transient_s=6", "--set", "sim.ramp_s=3"]
+# 12 s runs: shorter than a measured engagement phase, so the recommended tension feedback
+# engages at t = 0 on the believed load mass
+SHORT = ["--set", "sim.duration_s=12", "--set", "sim.transient_s=6", "--set", "sim.ramp_s=3",
+         "--set", "controller.static_force_estimate=load-mass"]
 GRID = ["--hs", "1,3", "--tp", "6:8:2", "--length", "500", "--gains", "configured", *SHORT]
 
 

@@ -31,13 +31,16 @@ AT_REST = {"vessel.motion": "prescribed", "vessel.heave_amplitude_m": 0.0, "sim.
 
 
 def _estimate(config, error: float) -> dict:
-    """Overrides for a controller that believes the load mass (1 + error) M_lo."""
-    return {"controller.load_mass_estimate_kg": (1.0 + error) * config.load.mass_kg}
+    """Overrides for a controller that believes the load mass (1 + error) M_lo and engages on
+    it at t = 0 (the load-mass estimate: the measured one's engagement phase would measure the
+    static force instead, tests/test_engagement.py)."""
+    return {"controller.load_mass_estimate_kg": (1.0 + error) * config.load.mass_kg,
+            "controller.static_force_estimate": "load-mass"}
 
 
-# The plant has no engagement phase yet (it starts from the believed load mass): these runs
-# use the load-mass estimate and issue 10's criterion, the piston band only (a 5 % mass error
-# moves the load by metres within any admissible design: issue 14's load bound is infeasible)
+# These runs test the load-mass estimate (engaged at t = 0 on the believed load mass) and issue
+# 10's criterion, the piston band only (a 5 % mass error moves the load by metres within any
+# admissible design: issue 14's load bound is infeasible)
 LOAD_MASS = {"controller.static_force_estimate": "load-mass",
              "controller.load_drift_limit_m": 10.0}
 

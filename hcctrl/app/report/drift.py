@@ -55,8 +55,9 @@ def drift_section(config: Config, figures_folder: Path,
                      force_reference_time_s=remedy_s[0], integral_leak_time_s=remedy_s[1])
     k_i, k_pt = gains
     today = replace(remedy, force_reference_time_s=math.inf, integral_leak_time_s=math.inf)
-    run_config = config.replace(**{
+    run_config = config.replace(**{  # engaged at t = 0 on the believed (wrong) load mass
         "sim.duration_s": DURATION_S, "sim.transient_s": min(config.sim.transient_s, 60.0),
+        "controller.static_force_estimate": "load-mass",
         "controller.load_mass_estimate_kg": (1.0 + MASS_ERROR) * config.load.mass_kg})
     results = {"plain integral (today)": run_simulation(run_config, today),
                "with the drift remedy": run_simulation(run_config, remedy)}

@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from hcctrl.app.sweep.controller import TensionGains, design_tension_gains
-from hcctrl.config import Config
+from hcctrl.config import Config, check_engagement_fits
 from hcctrl.controller import SWEEP_GAIN_MODES
 from hcctrl.errors import ConfigError
 from hcctrl.spectra import ModifiedPiersonMoskowitz
@@ -182,11 +182,22 @@ def with_designed_gains(config: Config, grid: SweepGrid) -> SweepGrid:
     """The grid with the recommended tension feedback of each length designed
     (``recommended`` only; under a second per length; a length where the design is infeasible
     runs without tension feedback, its status recorded). The grid is returned unchanged for
-    ``configured``."""
+    ``configured``.
+
+    Raises
+    ------
+    ConfigError
+        Tension feedback at some length with the measured static-force estimate and runs too
+        short for its engagement phase (:func:`hcctrl.config.check_engagement_fits`): refused
+        here rather than in every cell.
+    """
     if grid.gains != "recommended" or grid.tension_gains:
         return grid
-    return replace(grid, tension_gains=tuple(design_tension_gains(config, length)
-                                             for length in grid.length_m))
+    designed = tuple(design_tension_gains(config, length) for length in grid.length_m)
+    if config.controller.static_force_estimate == "measured" and any(
+            g.integral_gain > 0.0 or g.proportional_gain > 0.0 for g in designed):
+        check_engagement_fits(config)
+    return replace(grid, tension_gains=designed)
 
 
 _ARGUMENT_OF = {"sea.hs_m": "--hs", "sea.tp_s": "--tp", "sea.t1_s": "--tp",
