@@ -20,7 +20,7 @@ import pytest
 
 import analysis
 import sim
-from analysis.controller_resolution import resolved_position_gain
+from analysis.controller_resolution import recommended_tension_design, resolved_position_gain
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import DriftLoading, tension_design_at
 from hcctrl.app.runs import verification_run
@@ -214,3 +214,56 @@ def test_drift_after_a_static_force_error_agrees_with_the_linear_drift_peaks(mas
     assert point.status == "ok"
     assert m.engagement_piston_peak_m == pytest.approx(point.drift_peak_m, rel=0.2)
     assert m.engagement_load_drift_m == pytest.approx(point.load_drift_peak_m, rel=0.2)
+
+
+# --- issue 14 §3: the baseline and the 3-hour drift runs (slow) --------------------------------
+
+BASELINE_ERROR = {"controller.load_mass_estimate_kg": 1.05 * BASE.load.mass_kg}  # belief 5 % off
+
+
+@functools.lru_cache(maxsize=None)
+def _baseline_run(length_m: float, duration_s: float):
+    config = BASE.replace(**{"cable.length_m": length_m, "sim.duration_s": duration_s},
+                          **BASELINE_ERROR)
+    gains = analysis.resolve_controller(config, tension="recommended")
+    point = recommended_tension_design(config)
+    return point, compute_metrics(sim.run_simulation(config, gains))
+
+
+@pytest.mark.slow
+def test_baseline_engagement_stays_within_both_drift_bounds():
+    """Issue 14 §3 baseline (500 m, measured estimate, the controller's load mass 5 % off):
+    predicted irregular attenuation >= 99.5 %; in the 600 s run the engagement measures the
+    static force (the belief does not matter) and its transient stays within the piston
+    allowance and the load's 0.1 m (measured: error -10 N, piston 0.028 m of 0.89 m, load
+    0.033 m)."""
+    point, m = _baseline_run(500.0, 600.0)
+    assert point.attenuation_recommended.attenuation >= 0.995
+    assert abs(m.static_force_estimate_error_N) < point.drift.step_N
+    assert m.engagement_piston_peak_m <= point.drift_allowance_m
+    assert m.engagement_load_drift_m <= BASE.controller.load_drift_limit_m
+    assert m.stable and not m.end_stop_hit
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason=(
+    "finding: the 600 s run gives 97.73 % in its window (120-600 s) against 99.70 % predicted: "
+    "the engagement's slow transient (a 10 N estimate error and the P-only phase's motion, "
+    "T_a = 512 s) is load motion the std form counts; 99.18 % over 300-600 s, 99.64 % over "
+    "1200-1800 s, and 99.70 % over 300-600 s with the load's 60 s moving average taken out: "
+    "the wave-band attenuation is the prediction, the drift is what the design's objective "
+    "leaves out"))
+def test_baseline_nonlinear_run_within_half_a_point_of_the_prediction():
+    """Issue 14 §3: the nonlinear 600 s run within 0.5 point of the predicted attenuation."""
+    point, m = _baseline_run(500.0, 600.0)
+    assert m.attenuation >= point.attenuation_recommended.attenuation - 0.005
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("length_m", [10.0, 100.0, 500.0, 3000.0])
+def test_three_hour_runs_keep_the_mean_piston_within_10_percent_of_the_stroke(length_m):
+    """Issue 14 §3: 3-hour runs with the recommended design at each length, measured estimate
+    (the belief 5 % off): the mean piston within +-10 % of the stroke, no end stop."""
+    _, m = _baseline_run(length_m, 10800.0)
+    assert m.completed and not m.end_stop_hit
+    assert abs(m.piston_mean_m) <= 0.1 * BASE.active.stroke_m

@@ -184,7 +184,7 @@ def test_sim_reference_between_steps_is_the_delayed_tip_heave(sea):
 
     tau = 0.1037
     config = BASE.replace(**{**SHORT, **SEAS[sea], "sensor.delay_s": tau})
-    r = sim.run_simulation(config, analysis.configured_gains(config))
+    r = sim.run_simulation(config, analysis.resolve_controller(config))
     tip = crane_tip_motion(config)
     t = r.time_s[r.time_s > tau]
     ramp = config.sim.ramp_s
@@ -241,9 +241,12 @@ def test_prediction_agrees_with_the_run_within_3_points(sea, element):
 
 @pytest.mark.parametrize("sea", SEAS)
 def test_noise_prediction_agrees_with_the_run_within_3_points(sea):
-    noisy = {**with_tension_feedback(), "sensor.noise_std_m": 0.1}
+    # engaged from t = 0 (the prediction is of the engaged loop): the P-only engagement phase
+    # of the measured estimate would average a 0.1 m-noise P loop's force (finding, report)
+    engaged = {**with_tension_feedback(), "controller.static_force_estimate": "load-mass"}
+    noisy = {**engaged, "sensor.noise_std_m": 0.1}
     predicted, measured = attenuations(sea, **noisy)
-    clean_pred, clean_run = attenuations(sea, **with_tension_feedback())
+    clean_pred, clean_run = attenuations(sea, **engaged)
     assert abs(predicted - measured) < 0.03
     assert predicted < clean_pred and measured < clean_run  # noise costs attenuation
 
