@@ -61,13 +61,13 @@ def test_zero_speed_lowering_equals_simulate_at_the_start_length(baseline):
     """With lowering.speed_m_s = 0 and a hold, the lowering is the constant-length run of
     ``hcctrl simulate`` (same composition, same gains), to the last digit."""
     config = baseline.replace(**{"lowering.start_length_m": 200.0, "lowering.end_length_m": 200.0,
-                                 "lowering.speed_m_s": 0.0, "lowering.hold_s": 90.0,
+                                 "lowering.speed_m_s": 0.0, "lowering.hold_s": 150.0,
                                  "cable.mass_per_length_kg_m": 3.6})
     low = lowering_run(config, "scheduled")
     k_i, k_pt = low.gain_table.integral_gains[0], low.gain_table.proportional_gains[0]
     assert low.gain_table.lengths_m[0] == 200.0 and k_i > 0.0
     single = verification_run(config.replace(**{
-        "cable.length_m": 200.0, "sim.duration_s": 90.0,
+        "cable.length_m": 200.0, "sim.duration_s": 150.0,
         "controller.tension_integral_gain": k_i, "controller.tension_proportional_gain": k_pt,
         "controller.force_reference_time_s": low.gains.force_reference_time_s,
         "controller.integral_leak_time_s": low.gains.integral_leak_time_s}))
