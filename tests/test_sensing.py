@@ -241,9 +241,12 @@ def test_prediction_agrees_with_the_run_within_3_points(sea, element):
 
 @pytest.mark.parametrize("sea", SEAS)
 def test_noise_prediction_agrees_with_the_run_within_3_points(sea):
-    noisy = {**with_tension_feedback(), "sensor.noise_std_m": 0.1}
+    # engaged from t = 0 (the prediction is of the engaged loop): the P-only engagement phase
+    # of the measured estimate would average a 0.1 m-noise P loop's force (finding, report)
+    engaged = {**with_tension_feedback(), "controller.static_force_estimate": "load-mass"}
+    noisy = {**engaged, "sensor.noise_std_m": 0.1}
     predicted, measured = attenuations(sea, **noisy)
-    clean_pred, clean_run = attenuations(sea, **with_tension_feedback())
+    clean_pred, clean_run = attenuations(sea, **engaged)
     assert abs(predicted - measured) < 0.03
     assert predicted < clean_pred and measured < clean_run  # noise costs attenuation
 
