@@ -35,12 +35,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from hcctrl.config import KP_6DB, Config
 
 # How a lowering takes its tension gains (``hcctrl lower --gains``): the design's schedule
 # interpolated in L(t), one length's gains, or none (P control only)
 LOWERING_GAIN_MODES = ("scheduled", "fixed", "p-only")
+# The thesis's tension feedback knows the static force F_c0 exactly, as config overrides: no
+# drift criterion in the design (no load-mass uncertainty) and, in effect, no drift remedy
+# (T_f = T_a = 1e5 s: a plain integral over any run). The report's thesis statements and the
+# physics tests of the thesis's tension results run on it.
+THESIS_STATIC_FORCE: dict[str, Any] = {"controller.load_mass_uncertainty": 0.0,
+                                       "controller.force_reference_time_s": 1e5,
+                                       "controller.integral_leak_time_s": 1e5}
 
 
 @dataclass(frozen=True)

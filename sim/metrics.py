@@ -40,6 +40,7 @@ import numpy as np
 
 from hcctrl.config import MIN_WINDOW_SAMPLES
 from hcctrl.dimensioning import cable_load_frequency
+from hcctrl.jsonout import json_value
 from hcctrl.units import PA_PER_BAR
 from sim.events import (
     ANALYSIS_WINDOW,
@@ -169,25 +170,6 @@ class Metrics:
     def to_json_dict(self) -> dict[str, Any]:
         """Plain JSON-ready dict: events as {time_s, kind, detail}, non-finite numbers as None."""
         return {name: json_value(getattr(self, name)) for name in self.__dataclass_fields__}
-
-
-def json_value(value: Any) -> Any:
-    """A result value as plain JSON: events as {time_s, kind, detail}, mappings and sequences
-    element-wise, numpy scalars as Python ones, non-finite numbers as None."""
-    if isinstance(value, Event):
-        return {"time_s": _finite_or_none(value.time_s), "kind": value.kind,
-                "detail": value.detail}
-    if isinstance(value, Mapping):
-        return {k: json_value(v) for k, v in value.items()}
-    if isinstance(value, (tuple, list)):
-        return [json_value(v) for v in value]
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, str):
-        return value
-    return _finite_or_none(value)
 
 
 def compute_metrics(result: SimulationResult) -> Metrics:
@@ -351,11 +333,6 @@ def snap_load_peak(t: np.ndarray, f: np.ndarray, horizon_s: float) -> float:
         segment = f[i:j]
         peak = max(peak, float(np.max(segment[np.isfinite(segment)])))
     return peak
-
-
-def _finite_or_none(x: float) -> float | None:
-    x = float(x)
-    return x if math.isfinite(x) else None
 
 
 def _std(x: np.ndarray) -> float:

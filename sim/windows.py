@@ -33,8 +33,9 @@ import numpy as np
 from scipy.signal import detrend
 
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
+from hcctrl.jsonout import json_value
 from sim.events import Event
-from sim.metrics import GROWTH_LIMIT, growth_ratio, json_value, snap_load_peak
+from sim.metrics import GROWTH_LIMIT, growth_ratio, snap_load_peak
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from hcctrl.app.report.plan import THESIS_STATIC_FORCE
 from hcctrl.config import Config, load_config
+from hcctrl.controller import THESIS_STATIC_FORCE
 
 
 @pytest.fixture(scope="session")

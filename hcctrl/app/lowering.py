@@ -25,7 +25,7 @@ frequency.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import analysis
@@ -42,7 +42,7 @@ from hcctrl.config import Config, LoweringConfig
 from hcctrl.controller import LOWERING_GAIN_MODES as GAIN_MODES
 from hcctrl.controller import ControllerGains, TensionGainTable, resolve_gains
 from hcctrl.errors import ConfigError
-from sim.metrics import json_value
+from hcctrl.jsonout import json_value
 from sim.windows import LengthWindow, length_windows, time_at_length
 
 MAX_WINDOWS = 10_000  # per-window results of one lowering (each is judged on its samples)
@@ -128,7 +128,7 @@ class LoweringRun:
             "windows": [w.to_json_dict() for w in self.windows],
             "band_rad_s": list(self.band_rad_s),
             "resonance_band_m": list(self.resonance_band_m),
-            "resonance_crossings": [json_value(asdict(c)) for c in self.crossings],
+            "resonance_crossings": json_value(self.crossings),
             "events": json_value(r.events),
             "energy_balance_error": json_value(r.energy_balance_error),
             "energy_J": json_value(r.energy),

@@ -7,7 +7,6 @@ same numbers for the same config.
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -74,14 +73,3 @@ def set_arguments(overrides: dict[str, Any]) -> list[str]:
     """
     return [f"{k}={json.dumps(v)}" for k, v in overrides.items()]
 
-
-def json_safe(value: Any) -> Any:
-    """``value`` with every non-finite float (nested in dicts, lists, tuples) as None, so that
-    it serialises as strict JSON."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
-    return value

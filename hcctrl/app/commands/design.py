@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
-import math
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -151,19 +149,10 @@ def _robust_text(r: dict) -> str:
             r["attenuation_min_robust"])])
 
 
-def _finite(value):
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_finite(v) for v in value]
-    return value
-
-
 def run(args: argparse.Namespace, config: Config) -> int:
     from analysis.design import design
     from analysis.robust import robust_design
+    from hcctrl.jsonout import dumps
 
     report = design(config)
     data = report.to_json_dict()
@@ -174,7 +163,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
             data["tension_gain_schedule"] = schedule
         if robust is not None:
             data["robust"] = robust
-        print(json.dumps(_finite(data), indent=2))
+        print(dumps(data))
     else:
         print(_text(data, schedule))
         if robust is not None:

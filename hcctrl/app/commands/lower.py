@@ -10,7 +10,6 @@ winch paying out from ``lowering.start_length_m`` to ``lowering.end_length_m`` a
 from __future__ import annotations
 
 import argparse
-import json
 from typing import TYPE_CHECKING
 
 from hcctrl.controller import LOWERING_GAIN_MODES as GAIN_MODES
@@ -47,6 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace, config: Config) -> int:
     from hcctrl.app.lowering import lowering_run
     from hcctrl.app.output_folder import claim_output_folder
+    from hcctrl.jsonout import dumps
 
     out = claim_output_folder(args.out, "lower") if args.out else None
     low = lowering_run(config, args.gains)
@@ -63,7 +63,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
                                              save_lowering_figures(low, out.path).items()}}
         out.record(files.values())
     if args.json:
-        print(json.dumps({**low.payload(), "files": files}, indent=2))
+        print(dumps({**low.payload(), "files": files}))
     else:
         print(format_table(low))
         for path in files.values():

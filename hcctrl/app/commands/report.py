@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -38,8 +37,8 @@ def input_files(config: Config) -> list[Path]:
 def run(args: argparse.Namespace, config: Config) -> int:
     from hcctrl.app.report.output import staged_folder
     from hcctrl.app.report.progress import Progress
-    from hcctrl.app.runs import json_safe
     from hcctrl.app.sweep import load_sweep
+    from hcctrl.jsonout import dumps
     from sim.run import check_run_size
 
     out = Path(args.out)
@@ -59,7 +58,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
         doc, summary = build_report(config, stage, progress, sweep)
         with progress.step("writing report.html, report.pdf, summary.json"):
             summary["wall_time_s"] = time.perf_counter() - started
-            (stage / "summary.json").write_text(json.dumps(json_safe(summary), indent=2) + "\n")
+            (stage / "summary.json").write_text(dumps(summary) + "\n")
             (stage / "report.html").write_text(render_html(doc), encoding="utf-8")
             write_pdf(doc, stage / "report.pdf")
     print(f"report written in {time.perf_counter() - started:.1f} s: "

@@ -10,7 +10,6 @@ linearises the plant numerically at static equilibrium and overlays its Bode dia
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -41,6 +40,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace, config: Config) -> int:
     from hcctrl.app.output_folder import claim_output_folder
     from hcctrl.app.runs import verification_run
+    from hcctrl.jsonout import dumps
 
     out = claim_output_folder(args.out, "simulate") if args.out else None
     if args.linearize:
@@ -59,7 +59,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
                  **{f"figure_{k}": str(p) for k, p in outputs.figures.items()}}
         out.record(files.values())
     if args.json:
-        print(json.dumps({**run_.payload(), "files": files}, indent=2))
+        print(dumps({**run_.payload(), "files": files}))
     else:
         print(format_table(run_.metrics, run_.gains.kp))
         for path in files.values():
@@ -116,6 +116,7 @@ def _run_linearize(args: argparse.Namespace, config: Config, out: OutputFolder |
     import matplotlib
 
     from hcctrl.app.linearization_check import linearization_check, linearization_figure
+    from hcctrl.jsonout import dumps
 
     matplotlib.use("Agg")
     check = linearization_check(config)
@@ -125,7 +126,7 @@ def _run_linearize(args: argparse.Namespace, config: Config, out: OutputFolder |
     if out is not None:
         out.record([path])
     if args.json:
-        print(json.dumps({**check.to_json_dict(), "figure": str(path)}, indent=2))
+        print(dumps({**check.to_json_dict(), "figure": str(path)}))
     else:
         print("linearised plant vs (6.33), x_v -> x_p")
         print(f"  omega_h  linearised {check.omega_h_linearized_rad_s:.2f} rad/s, (6.35) "

@@ -16,17 +16,13 @@ from hcctrl.app.report.document import Figure
 from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
 from hcctrl.app.runs import VerificationRun, set_arguments, verification_run
 from hcctrl.config import Config
+from hcctrl.controller import THESIS_STATIC_FORCE
 from sim.plots import plot_heave, save_run_figures
 
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
 FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
 EXCERPT_S = 60.0  # length of the heave excerpt shown beside each whole-run plot [s]
 CONFIGURED_RUNS = ("regular", "irregular_p", "irregular_tension")
-# The thesis's tension feedback knows the static force F_c0 exactly: no drift criterion in the
-# design and, in effect, no drift remedy (T_f = T_a = 1e5 s: a plain integral over any run).
-THESIS_STATIC_FORCE: dict[str, Any] = {"controller.load_mass_uncertainty": 0.0,
-                                       "controller.force_reference_time_s": 1e5,
-                                       "controller.integral_leak_time_s": 1e5}
 THESIS_TENSION_LENGTHS_M = (500.0, 100.0, 10.0)
 """The runs of the intact system (no fault), whose linear predictions are compared."""
 

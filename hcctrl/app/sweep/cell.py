@@ -9,10 +9,11 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from hcctrl.app.runs import json_safe, set_arguments, verification_run
+from hcctrl.app.runs import set_arguments, verification_run
 from hcctrl.app.sweep.criteria import CRITERIA, SIGNIFICANT_FACTOR, CriteriaInputs, evaluate_criteria
 from hcctrl.app.sweep.grid import Cell, SweepGrid, cell_config, cell_overrides
 from hcctrl.config import Config, load_config
+from hcctrl.jsonout import json_value
 
 # the ``hcctrl simulate --json`` keys a cell keeps (the criteria's inputs and the headline)
 METRIC_KEYS = ("attenuation", "cable_force_min_N", "cable_force_max_N", "cable_force_static_N",
@@ -67,7 +68,7 @@ def run_cell(config: Config, grid: SweepGrid, cell: Cell) -> dict[str, Any]:
                       sim_wall_time_s=payload["wall_time_s"])
     record["set"] = set_arguments(overrides)
     record["cell_wall_time_s"] = time.perf_counter() - started
-    return json_safe(record)
+    return json_value(record)
 
 
 def warm_up() -> None:
