@@ -21,3 +21,8 @@ class ConfigError(ValueError):
         self.value = value
         self.allowed = allowed
         super().__init__(f"{field} = {value!r}: {allowed}")
+
+    def __reduce__(self) -> tuple:
+        # pickled by its fields (the message alone cannot rebuild it): an error raised in a
+        # worker process reaches the CLI as the ConfigError it is
+        return type(self), (self.field, self.value, self.allowed), self.__dict__

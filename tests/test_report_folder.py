@@ -8,6 +8,7 @@ import os
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -121,20 +122,29 @@ def test_report_folder_honours_the_umask(tmp_path, umask):
     assert (tmp_path / "out" / "figures").stat().st_mode & 0o777 == expected
 
 
-def test_sigterm_mid_report_leaves_no_staging_folder(tmp_path):
-    """SIGTERM arrives after the first progress line, while the report computes; the run ends
-    with status 128 + 15 and removes its staging folder, as it does on SIGINT (Ctrl-C)."""
+@pytest.mark.parametrize("signum, status", [(signal.SIGTERM, 128 + signal.SIGTERM),
+                                            (signal.SIGINT, 130)])
+def test_a_signal_mid_report_leaves_no_staging_folder(tmp_path, signum, status):
+    """SIGTERM to the report, or Ctrl-C (SIGINT to its whole process group, the worker
+    processes included), after its first progress line, while the workers compute: the run ends
+    at once with status 128 + 15 or 130 and removes its staging folder, and nothing is written
+    there afterwards."""
     proc = subprocess.Popen([sys.executable, "-m", "hcctrl", "report", "--out", "rep"],
                             cwd=tmp_path, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL,
-                            env={**os.environ, "PYTHONPATH": str(ROOT)})
+                            env={**os.environ, "PYTHONPATH": str(ROOT)}, start_new_session=True)
     seen = b""
-    while b"[ 1/" not in seen:
+    while b"\n" not in seen:
         chunk = proc.stderr.read1(256)
-        assert chunk, f"report ended before its first step: {seen!r}"
+        assert chunk, f"report ended before its first progress line: {seen!r}"
         seen += chunk
     staging = [p.name for p in tmp_path.iterdir() if p.name.startswith(".rep.staging-")]
     assert staging, "the staging folder exists while the report runs"
-    proc.send_signal(signal.SIGTERM)
-    assert proc.wait(timeout=60) == 128 + signal.SIGTERM
+    if signum == signal.SIGINT:
+        os.killpg(proc.pid, signum)
+    else:
+        proc.send_signal(signum)
+    assert proc.wait(timeout=60) == status
     proc.stderr.close()
+    assert list(tmp_path.iterdir()) == []
+    time.sleep(1.0)  # a worker left running would still write figures
     assert list(tmp_path.iterdir()) == []

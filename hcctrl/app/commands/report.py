@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -14,6 +16,15 @@ HELP = ("the design report: linear design, nonlinear verification, prediction vs
         "-> report.html, report.pdf, summary.json, figures/")
 EXAMPLE = "hcctrl report --config my_lift.toml --out lift-report"
 DEFAULT_OUT = "hcctrl-report"
+WRITING_STEP = "writing report.html, report.pdf, summary.json"
+
+
+def _cpus() -> int:
+    """CPUs this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on every platform
+        return os.cpu_count() or 1
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -22,6 +33,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              f"earlier report (default {DEFAULT_OUT}/)")
     parser.add_argument("--sweep", metavar="DIR",
                         help="add the operability map of the `hcctrl sweep` in DIR")
+    parser.add_argument("--workers", type=int, default=_cpus(), metavar="N",
+                        help="compute on N worker processes in parallel (default: the CPUs "
+                             "available, here %(default)s); 1 computes in this process, one "
+                             "step after the other")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress display; print only the final path")
 
@@ -35,28 +50,44 @@ def input_files(config: Config) -> list[Path]:
 
 
 def run(args: argparse.Namespace, config: Config) -> int:
+    from hcctrl.app.report.execution import WorkerPool
     from hcctrl.app.report.output import staged_folder
     from hcctrl.app.report.progress import Progress
     from hcctrl.app.sweep import load_sweep
+    from hcctrl.errors import ConfigError
     from hcctrl.jsonout import dumps
     from sim.run import check_run_size
 
+    if args.workers < 1:
+        raise ConfigError("--workers", args.workers, "expected an integer >= 1")
     out = Path(args.out)
     started = time.perf_counter()
     sweep = (args.sweep, load_sweep(args.sweep)) if args.sweep else None
     check_run_size(config)  # a run too long or too large fails now, not after the design
     # fails before any computing if out is not writable or holds anything but a report
-    with staged_folder(out, input_files(config)) as stage:
+    with staged_folder(out, input_files(config)) as stage, contextlib.ExitStack() as workers:
+        # the workers import the numerical stack while this process does (started first)
+        pool = (workers.enter_context(WorkerPool(args.workers)) if args.workers > 1 else None)
         import matplotlib
 
         matplotlib.use("Agg")
-        from hcctrl.app.report.assemble import build_report, step_count
+        from hcctrl.app.report.assemble import build_report, report_tasks, step_count
+        from hcctrl.app.report.figures import FigureFolder
         from hcctrl.app.report.html import render_html
         from hcctrl.app.report.pdf import write_pdf
+        from hcctrl.app.report.sections import document
+        from hcctrl.app.report.summary import summary_json
 
-        progress = Progress(step_count(config) + 1, quiet=args.quiet)
-        doc, summary = build_report(config, stage, progress, sweep)
-        with progress.step("writing report.html, report.pdf, summary.json"):
+        tasks = report_tasks(config, FigureFolder(stage / "figures"), sweep)
+        progress = Progress(step_count(tasks) + 1, quiet=args.quiet)  # + writing the files
+        progress.note(f"computing on {args.workers} worker processes: the steps overlap, each "
+                      "prints its own compute time when it ends" if pool is not None else
+                      "computing in this process, one task after the other")
+        results = build_report(config, tasks, progress, pool)
+        workers.close()  # the workers' part is done
+        with progress.step(WRITING_STEP):
+            doc = document(results)
+            summary = summary_json(results, doc)
             summary["wall_time_s"] = time.perf_counter() - started
             (stage / "summary.json").write_text(dumps(summary) + "\n")
             (stage / "report.html").write_text(render_html(doc), encoding="utf-8")

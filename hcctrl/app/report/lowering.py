@@ -3,26 +3,77 @@
 
 Two runs of :func:`hcctrl.app.lowering.lowering_run` (``hcctrl lower --gains scheduled`` and
 ``--gains fixed``) on the report's tension schedule (its lengths are the knots, so no design
-is repeated). For the baseline the section adds two 5910 s runs of the fixed-step plant, about
-ten times a 600 s verification run each, and three figures: 21 s measured on the shared 2-core
-machine under load (runs 8.4 s and 9.0 s).
+is repeated), each a task of its own; for the baseline two 5910 s runs of the fixed-step plant,
+about ten times a 600 s verification run each. Three figures, each with both runs, drawn by
+:func:`lowering_figure`.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping
 
 from matplotlib.figure import Figure as MplFigure
 
-from analysis.tension_feedback import TensionSchedule
-from hcctrl.app.lowering import LoweringRun, lowering_run
+from hcctrl.app.lowering import LoweringRun
 from hcctrl.app.lowering_plots import plot_stroke, plot_tension_envelope, plot_window_attenuation
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
-from hcctrl.app.report.figures import FIGURE_DPI
+from hcctrl.app.report.figures import FigureFolder
 from hcctrl.config import Config
 
 MODES = ("scheduled", "fixed")
+# name -> (plot of one run on an axes, caption, height per run [in])
+FIGURES: dict[str, tuple[Callable[..., Any], str, float]] = {
+    "lowering_tension": (plot_tension_envelope,
+                         "Cable-force envelope per window against cable length, resonance band "
+                         "shaded (top: scheduled, bottom: fixed gains)", 3.4),
+    "lowering_attenuation": (plot_window_attenuation,
+                             "Attenuation per window against cable length (std form, detrended)",
+                             2.6),
+    "lowering_stroke": (plot_stroke,
+                        "Piston position against cable length with the stroke limits", 2.6),
+}
+
+
+@dataclass(frozen=True, eq=False)
+class LoweringStudy:
+    """The lowering of the configured deployment, per tension-gains mode.
+
+    Attributes
+    ----------
+    config : Config
+        The report's config (its ``[lowering]`` was run).
+    runs : mapping
+        :data:`MODES` -> :class:`~hcctrl.app.lowering.LoweringRun`.
+    figures : tuple of Figure
+        The :data:`FIGURES`, in that order.
+    """
+
+    config: Config
+    runs: Mapping[str, LoweringRun]
+    figures: tuple[Figure, ...]
+
+    @property
+    def stable(self) -> dict[str, bool]:
+        """Gains mode -> the lowering stable throughout."""
+        return {mode: run.stable for mode, run in self.runs.items()}
+
+    def to_json_dict(self) -> dict[str, Any]:
+        """``summary.json`` ``lowering``: ``hcctrl lower --json`` per gains mode."""
+        return {mode: run.payload() for mode, run in self.runs.items()}
+
+
+def lowering_figure(figs: FigureFolder, name: str, *runs: LoweringRun) -> Figure:
+    """Draw figure ``name`` of :data:`FIGURES` with one row per run (in :data:`MODES` order)."""
+    plot, caption, height = FIGURES[name]
+
+    def draw() -> MplFigure:
+        fig = MplFigure(figsize=(8.0, height * len(runs)), layout="constrained")
+        for ax, run in zip(fig.subplots(len(runs), 1, sharex=True), runs):
+            plot(run, ax)
+        return fig
+
+    return figs.save(name, draw, caption)
 
 
 def _summary_row(run: LoweringRun) -> list[str]:
@@ -38,30 +89,9 @@ def _summary_row(run: LoweringRun) -> list[str]:
             f"{run.result.energy_balance_error:.1e}"]
 
 
-def _figure(folder: Path, name: str, runs: dict[str, LoweringRun], plot, caption: str,
-            height: float) -> Figure:
-    fig = MplFigure(figsize=(8.0, height * len(runs)), layout="constrained")
-    for ax, run in zip(fig.subplots(len(runs), 1, sharex=True), runs.values()):
-        plot(run, ax)
-    path = folder / f"{name}.png"
-    fig.savefig(path, dpi=FIGURE_DPI)
-    return Figure(path, caption)
-
-
-def lowering_section(config: Config, figures_folder: Path,
-                     schedule: TensionSchedule | None = None) -> tuple[Section, dict[str, Any]]:
-    """The lowering section and its ``summary.json`` payload (``hcctrl lower --json`` per mode).
-
-    Parameters
-    ----------
-    config : Config
-        The report's config; its ``[lowering]`` section is run.
-    figures_folder : Path
-        Existing folder for the PNGs.
-    schedule : TensionSchedule, optional
-        The report's tension schedule, reused for the gains where it holds the lengths.
-    """
-    runs = {mode: lowering_run(config, mode, schedule) for mode in MODES}
+def lowering_section(study: LoweringStudy) -> Section:
+    """The section "Lowering through the resonance lengths"."""
+    config, runs = study.config, study.runs
     low = config.lowering
     sched = runs["scheduled"]
     fixed_length = low.end_length_m if low.fixed_length_m is None else low.fixed_length_m
@@ -83,13 +113,6 @@ def lowering_section(config: Config, figures_folder: Path,
                "largest force swing", "spool saturated (max)", "energy error"],
               [_summary_row(r) for r in runs.values()],
               "Lowering, scheduled against fixed tension gains", verdict_column=1),
-        _figure(figures_folder, "lowering_tension", runs, plot_tension_envelope,
-                "Cable-force envelope per window against cable length, resonance band "
-                "shaded (top: scheduled, bottom: fixed gains)", 3.4),
-        _figure(figures_folder, "lowering_attenuation", runs, plot_window_attenuation,
-                "Attenuation per window against cable length (std form, detrended)", 2.6),
-        _figure(figures_folder, "lowering_stroke", runs, plot_stroke,
-                "Piston position against cable length with the stroke limits", 2.6),
+        *study.figures,
     ]
-    summary = {mode: run.payload() for mode, run in runs.items()}
-    return Section("Lowering through the resonance lengths", blocks), summary
+    return Section("Lowering through the resonance lengths", blocks)

@@ -6,11 +6,14 @@ font that matplotlib ships is embedded so that the thesis's Greek symbols (ω, �
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
+from typing import Iterator
 from xml.sax.saxutils import escape
 
 import matplotlib
 import numpy as np
+from reportlab import rl_config
 from reportlab.lib import colors
 from reportlab.lib.pagesizes import A4
 from reportlab.lib.styles import ParagraphStyle, getSampleStyleSheet
@@ -177,4 +180,18 @@ def write_pdf(doc: Document, path: Path) -> None:
         canvas.drawRightString(A4[0] - 18 * mm, 9 * mm, f"{doc.title} — page {document.page}")
         canvas.restoreState()
 
-    template.build(story, onFirstPage=_footer, onLaterPages=_footer)
+    with _binary_streams():
+        template.build(story, onFirstPage=_footer, onLaterPages=_footer)
+
+
+@contextlib.contextmanager
+def _binary_streams() -> Iterator[None]:
+    """reportlab writes the page and image streams deflated, without its default ASCII85
+    layer on top: the figures are most of the file, and its pure-Python ASCII85 encoder
+    took most of the PDF's time (and a quarter more bytes)."""
+    previous = rl_config.useA85
+    rl_config.useA85 = 0
+    try:
+        yield
+    finally:
+        rl_config.useA85 = previous

@@ -11,6 +11,7 @@ from typing import Any
 
 from matplotlib.figure import Figure as MplFigure
 
+from analysis.design import DesignReport
 from analysis.tension_feedback import TensionSchedule, recommended_tension_gains
 from hcctrl.app.report.document import Figure
 from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
@@ -23,8 +24,11 @@ FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when non
 FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
 EXCERPT_S = 60.0  # length of the heave excerpt shown beside each whole-run plot [s]
 CONFIGURED_RUNS = ("regular", "irregular_p", "irregular_tension")
-THESIS_TENSION_LENGTHS_M = (500.0, 100.0, 10.0)
 """The runs of the intact system (no fault), whose linear predictions are compared."""
+THESIS_SCHEDULED_LENGTHS_M = (100.0, 10.0)
+"""Cable lengths of the thesis runs on the schedule's recommended tension gains [m]."""
+THESIS_TENSION_LENGTHS_M = (500.0, 100.0, 10.0)
+"""Cable lengths of the thesis runs on the exact static force of the thesis [m]."""
 
 
 def judged_runs(config: Config) -> tuple[str, str]:
@@ -59,6 +63,12 @@ class RunRecord:
     figures: tuple[Figure, ...]
 
 
+def takes_recommended_gains(config: Config) -> bool:
+    """The ``irregular_tension`` run takes the linear design's recommended tension gains: the
+    config has no K_I of its own."""
+    return config.controller.tension_integral_gain <= 0
+
+
 def verification_specs(config: Config, recommended: tuple[float, float]) -> list[RunSpec]:
     """The runs of the report's verification section for the configured system.
 
@@ -76,8 +86,8 @@ def verification_specs(config: Config, recommended: tuple[float, float]) -> list
     if config.vessel.motion == "prescribed":
         irregular["vessel.motion"] = "rao"
     regular = {"sea.kind": "regular", "vessel.motion": "prescribed"}
-    k_i, k_pt = ((c.tension_integral_gain, c.tension_proportional_gain)
-                 if c.tension_integral_gain > 0 else recommended)
+    k_i, k_pt = (recommended if takes_recommended_gains(config)
+                 else (c.tension_integral_gain, c.tension_proportional_gain))
     loss = config.supply.loss_time_s
     if loss is None:
         loss = round(FAULT_TIME_FRACTION * config.sim.duration_s, 3)
@@ -103,34 +113,39 @@ def verification_specs(config: Config, recommended: tuple[float, float]) -> list
     ]
 
 
-def thesis_specs(schedule: TensionSchedule, config: Config) -> list[RunSpec]:
-    """Extra runs behind the thesis statements (baseline only). The tension-feedback runs
-    use the schedule's recommended gains at their length (``thesis_irregular_tension_*``) and,
-    on the thesis's own assumption of an exact static force (:data:`THESIS_STATIC_FORCE`), the
-    gains the design recommends under it (``thesis_exact_tension_*``)."""
+def thesis_specs() -> list[RunSpec]:
+    """The thesis-statement runs (baseline only) that take the configured gains: regular waves
+    at 2000 and 3000 m, the irregular sea on 100 m with P control only."""
     regular = {"sea.kind": "regular", "vessel.motion": "prescribed"}
     specs = [RunSpec(f"thesis_regular_{int(length)}m", f"Regular waves, P control, {length:g} m",
                      {**regular, "cable.length_m": length}) for length in (2000.0, 3000.0)]
     specs.append(RunSpec("thesis_irregular_p_100m", "Irregular sea, P control only, 100 m",
                          {"sea.kind": "irregular", "cable.length_m": 100.0,
                           "controller.tension_integral_gain": 0.0}))
-    for length in (100.0, 10.0):
-        k_i, k_pt = schedule.recommended_gains(length)
-        specs.append(RunSpec(f"thesis_irregular_tension_{int(length)}m",
-                             f"Irregular sea, tension feedback, {length:g} m",
-                             {"sea.kind": "irregular", "cable.length_m": length,
-                              "controller.tension_integral_gain": k_i,
-                              "controller.tension_proportional_gain": k_pt}))
-    exact = config.replace(**THESIS_STATIC_FORCE)
-    for length in THESIS_TENSION_LENGTHS_M:
-        k_i, k_pt = recommended_tension_gains(exact, length)
-        specs.append(RunSpec(f"thesis_exact_tension_{int(length)}m",
-                             f"Irregular sea, tension feedback, exact F_c0 (thesis), {length:g} m",
-                             {**THESIS_STATIC_FORCE, "sea.kind": "irregular",
-                              "cable.length_m": length,
-                              "controller.tension_integral_gain": k_i,
-                              "controller.tension_proportional_gain": k_pt}))
     return specs
+
+
+def thesis_tension_spec(schedule: TensionSchedule, length_m: float) -> RunSpec:
+    """The thesis run with tension feedback at ``length_m`` on the schedule's recommended gains
+    (``thesis_irregular_tension_*``)."""
+    k_i, k_pt = schedule.recommended_gains(length_m)
+    return RunSpec(f"thesis_irregular_tension_{int(length_m)}m",
+                   f"Irregular sea, tension feedback, {length_m:g} m",
+                   {"sea.kind": "irregular", "cable.length_m": length_m,
+                    "controller.tension_integral_gain": k_i,
+                    "controller.tension_proportional_gain": k_pt})
+
+
+def thesis_exact_tension_spec(config: Config, length_m: float) -> RunSpec:
+    """The thesis run with tension feedback at ``length_m`` on the thesis's own assumption of an
+    exact static force (:data:`~hcctrl.controller.THESIS_STATIC_FORCE`), with the gains the
+    design recommends under it (``thesis_exact_tension_*``; one tension design)."""
+    k_i, k_pt = recommended_tension_gains(config.replace(**THESIS_STATIC_FORCE), length_m)
+    return RunSpec(f"thesis_exact_tension_{int(length_m)}m",
+                   f"Irregular sea, tension feedback, exact F_c0 (thesis), {length_m:g} m",
+                   {**THESIS_STATIC_FORCE, "sea.kind": "irregular", "cable.length_m": length_m,
+                    "controller.tension_integral_gain": k_i,
+                    "controller.tension_proportional_gain": k_pt})
 
 
 def _heave_excerpt(result: Any) -> MplFigure:
@@ -158,3 +173,27 @@ def run_spec(spec: RunSpec, base: Config, figs: FigureFolder | None = None) -> R
                                          f"{spec.title}: heave, last {EXCERPT_S:g} s"))
         tmp.rmdir()
     return RunRecord(spec, cfg, run, tuple(figures))
+
+
+# --------------------------------------------------------------------------------------------
+# The runs whose plan needs a result first (task functions of the report)
+# --------------------------------------------------------------------------------------------
+
+
+def recommended_tension_run(config: Config, figs: FigureFolder, design: DesignReport
+                            ) -> RunRecord:
+    """The ``irregular_tension`` verification run on the design's recommended gains."""
+    spec = next(s for s in verification_specs(config, design.tension.gains)
+                if s.key == "irregular_tension")
+    return run_spec(spec, config, figs)
+
+
+def scheduled_tension_run(config: Config, length_m: float, schedule: TensionSchedule
+                          ) -> RunRecord:
+    """The ``thesis_irregular_tension_*`` run at ``length_m``."""
+    return run_spec(thesis_tension_spec(schedule, length_m), config)
+
+
+def exact_tension_run(config: Config, length_m: float) -> RunRecord:
+    """The ``thesis_exact_tension_*`` run at ``length_m`` (its tension design included)."""
+    return run_spec(thesis_exact_tension_spec(config, length_m), config)

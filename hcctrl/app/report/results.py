@@ -10,7 +10,12 @@ from analysis.design import DesignReport
 from analysis.tension_feedback import TensionSchedule
 from hcctrl.app.linearization_check import LinearizationCheck
 from hcctrl.app.report.document import Figure, Section
+from hcctrl.app.report.drift import DriftStudy
+from hcctrl.app.report.lowering import LoweringStudy
 from hcctrl.app.report.plan import RunRecord, RunSpec
+from hcctrl.app.report.predictions import RunPrediction
+from hcctrl.app.report.robustness import RobustnessStudy
+from hcctrl.app.report.sensing import SensingStudy
 from hcctrl.app.report.verdicts import Comparison, DesignVerdict, ThesisCheck
 from hcctrl.config import Config
 from hcctrl.sea_report import SeaReport
@@ -37,21 +42,25 @@ class ReportResults:
     records : mapping
         Every finished run by key (the verification runs and, for the baseline, the thesis
         runs).
-    designs : mapping
-        Linear design of each configured run (the predictions compared).
+    predictions : mapping
+        Linear prediction of each configured run (the predictions compared).
     comparisons : tuple of Comparison
     thesis : tuple of ThesisCheck, optional
         The thesis statements (embedded baseline only).
     verdict : DesignVerdict
     sea_figures, design_figures, linearization_figure
         The figures of the sea, design and servo sections.
-    appended : tuple of Section
-        Sections written together with their own runs, after the others: lowering
-        (:mod:`~hcctrl.app.report.lowering`), tension drift (:mod:`~hcctrl.app.report.drift`),
-        robustness (:mod:`~hcctrl.app.report.robustness`).
-    appended_summary : mapping
-        Their ``summary.json`` payloads by key (``lowering``, ``tension_drift``,
-        ``robustness``).
+    lowering : LoweringStudy
+        The lowering section (:mod:`~hcctrl.app.report.lowering`).
+    drift : DriftStudy
+        The tension drift section (:mod:`~hcctrl.app.report.drift`).
+    robustness : RobustnessStudy
+        The robustness section (:mod:`~hcctrl.app.report.robustness`).
+    sensing : SensingStudy
+        The sensing and valve section (:mod:`~hcctrl.app.report.sensing`).
+    sweep : (Section, dict), optional
+        With ``--sweep``: the operability section and its ``summary.json`` entry
+        (:mod:`~hcctrl.app.report.sweep_section`).
     """
 
     config: Config
@@ -61,12 +70,15 @@ class ReportResults:
     linearization: LinearizationCheck
     specs: tuple[RunSpec, ...]
     records: Mapping[str, RunRecord]
-    designs: Mapping[str, DesignReport]
+    predictions: Mapping[str, RunPrediction]
     comparisons: tuple[Comparison, ...]
     thesis: tuple[ThesisCheck, ...] | None
     verdict: DesignVerdict
     sea_figures: tuple[Figure, ...]
     design_figures: Mapping[str, Figure]
     linearization_figure: Figure
-    appended: tuple[Section, ...]
-    appended_summary: Mapping[str, Any]
+    lowering: LoweringStudy
+    drift: DriftStudy
+    robustness: RobustnessStudy
+    sensing: SensingStudy
+    sweep: tuple[Section, dict[str, Any]] | None = None

@@ -13,9 +13,13 @@ from hcctrl.app.report.document import (
     Table,
     Verdict,
 )
+from hcctrl.app.report.drift import drift_section
 from hcctrl.app.report.formatting import dimensioning_quantity, fmt, pct
+from hcctrl.app.report.lowering import lowering_section
 from hcctrl.app.report.plan import CONFIGURED_RUNS, RunRecord
 from hcctrl.app.report.results import ReportResults
+from hcctrl.app.report.robustness import robustness_section
+from hcctrl.app.report.sensing import sensing_section
 from hcctrl.app.report.verdicts import (
     ATTENUATION_TOLERANCE,
     BINDING_FRACTION,
@@ -69,12 +73,12 @@ def headline_table(r: ReportResults) -> Table:
                            f"at K_p = {fmt(lp.K_p, 3)} m/m (stability limit "
                            f"{fmt(d.K_p_limit, 3)} m/m, 6.36)"],
         ["attenuation, irregular sea (std form)",
-         f"predicted {pct(r.designs['irregular_tension'].irregular.attenuation)}, verified "
+         f"predicted {pct(r.predictions['irregular_tension'].irregular.attenuation)}, verified "
          f"{pct(irr_t.attenuation)} with tension feedback; P only "
-         f"{pct(r.designs['irregular_p'].irregular.attenuation)}, verified "
+         f"{pct(r.predictions['irregular_p'].irregular.attenuation)}, verified "
          f"{pct(irr_p.attenuation)}"],
         ["attenuation, regular waves (amplitude form)",
-         f"predicted {pct(r.designs['regular'].regular.attenuation)}, verified "
+         f"predicted {pct(r.predictions['regular'].regular.attenuation)}, verified "
          f"{pct(reg.attenuation_amplitude)}"],
         [f"stroke use (ptp of {r.config.active.stroke_m:g} m)",
          _per_run(r, lambda x: pct(x.run.metrics.stroke_used_fraction, 0))],
@@ -313,7 +317,10 @@ def document(r: ReportResults) -> Document:
                 _verification_section(r), _comparison_section(r)]
     if r.thesis is not None:
         sections.append(_thesis_section(r))
-    sections += r.appended
+    sections += [lowering_section(r.lowering), drift_section(r.drift),
+                 robustness_section(r.robustness), sensing_section(r.sensing)]
+    if r.sweep is not None:
+        sections.append(r.sweep[0])
     return Document(title="hcctrl design report",
                     subtitle=f"Heave compensator, {r.config.load.mass_kg / 1e3:g} t on "
                              f"{r.config.cable.length_m:g} m — config {r.config.source}",

@@ -1,7 +1,8 @@
 """``summary.json``: every number of the report, machine-readable.
 
 It nests the exact payloads of ``hcctrl sea --json``, ``hcctrl design --json`` and, per run,
-``hcctrl simulate --json`` with the ``--set`` overrides that reproduce it.
+``hcctrl simulate --json`` with the ``--set`` overrides that reproduce it; each section's
+entry is its typed result's ``to_json_dict`` (the keys are in the README).
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from hcctrl.app.report.results import ReportResults
 
 
 def summary_json(results: ReportResults, doc: Document) -> dict[str, Any]:
-    """The ``summary.json`` dict of a report (``wall_time_s`` is added by the writer)."""
+    """The ``summary.json`` dict of a report (``wall_time_s`` is added by the writer, which
+    writes it through :func:`hcctrl.jsonout.dumps`)."""
     r = results
     return {
         "hcctrl_version": __version__,
@@ -41,7 +43,11 @@ def summary_json(results: ReportResults, doc: Document) -> dict[str, Any]:
             for key, rec in r.records.items()},
         "prediction_vs_verification": [c.to_json_dict() for c in r.comparisons],
         "thesis_checks": None if r.thesis is None else [t.to_json_dict() for t in r.thesis],
-        **r.appended_summary,
+        "lowering": r.lowering.to_json_dict(),
+        "tension_drift": r.drift.to_json_dict(),
+        "robustness": r.robustness.to_json_dict(),
+        "sensing_and_valve": r.sensing.to_json_dict(),
+        "sweep": None if r.sweep is None else r.sweep[1],
         "verdict": r.verdict.to_json_dict(),
         "figures": [f.path.name for f in doc.figures()],
     }

@@ -28,6 +28,7 @@ from hcctrl.app.report.plan import (
     RunRecord,
     judged_runs,
 )
+from hcctrl.app.report.predictions import RunPrediction
 from hcctrl.sea_report import SeaReport
 from sim.events import CABLE_LOAD_MODE
 from sim.metrics import Metrics
@@ -91,14 +92,14 @@ def cable_mode_excited(m: Metrics) -> bool:
     return (not m.stable) or m.has_event(CABLE_LOAD_MODE)
 
 
-def comparisons(designs: Mapping[str, DesignReport], records: Mapping[str, RunRecord]
+def comparisons(predictions: Mapping[str, RunPrediction], records: Mapping[str, RunRecord]
                 ) -> list[Comparison]:
     """Linear predictions of the configured runs against the nonlinear runs.
 
     Parameters
     ----------
-    designs : mapping
-        Linear design of each run in :data:`~hcctrl.app.report.plan.CONFIGURED_RUNS`.
+    predictions : mapping
+        Linear prediction of each run in :data:`~hcctrl.app.report.plan.CONFIGURED_RUNS`.
     records : mapping
         The finished runs, by key.
     """
@@ -107,7 +108,7 @@ def comparisons(designs: Mapping[str, DesignReport], records: Mapping[str, RunRe
                                 ("Attenuation, irregular, P only", "irregular_p", False),
                                 ("Attenuation, irregular, tension feedback",
                                  "irregular_tension", False)):
-        d, m = designs[key], records[key].run.metrics
+        d, m = predictions[key], records[key].run.metrics
         pred = d.regular.attenuation if regular else d.irregular.attenuation
         meas = m.attenuation_amplitude if regular else m.attenuation
         form = "amplitude form" if regular else "std form"
@@ -116,7 +117,7 @@ def comparisons(designs: Mapping[str, DesignReport], records: Mapping[str, RunRe
                                "percent"))
     for label, key in (("P only", "irregular_p"), ("tension feedback", "irregular_tension")):
         m = records[key].run.metrics
-        zeta = damping_ratio(designs[key].cable_mode_pole)
+        zeta = damping_ratio(predictions[key].cable_mode_pole)
         linear_stable = zeta > 0.0
         nonlinear_quiet = not cable_mode_excited(m)
         rows.append(Comparison(
@@ -125,14 +126,14 @@ def comparisons(designs: Mapping[str, DesignReport], records: Mapping[str, RunRe
             "quiet" if nonlinear_quiet else
             "excited" if m.stable else "unstable: " + "; ".join(m.instability_reasons),
             "agrees" if linear_stable == nonlinear_quiet else "differs", "text"))
-    d = designs["regular"]
+    d = predictions["regular"]
     pred = predict_stroke_regular(d.config, d.servo, d.gains, period_s=d.config.sea.period_s,
                                   tip_amplitude_m=d.config.vessel.heave_amplitude_m,
                                   drag_N_s_m=d.regular.drag_N_s_m)
     meas = records["regular"].run.metrics.stroke_used_m
     rows.append(Comparison("Stroke used (ptp), regular waves [m]", pred, meas,
                            _verdict(pred, meas, STROKE_TOLERANCE, True), "number"))
-    d = designs["irregular_p"]
+    d = predictions["irregular_p"]
     window = d.config.sim.duration_s - d.config.sim.transient_s
     pred = predict_stroke_irregular(d.config, d.servo, d.gains, d.tip_omega_rad_s,
                                     d.tip_density, window_s=window,

@@ -1,0 +1,160 @@
+"""The report's task execution (hcctrl.app.report.execution): every task once, after what it
+needs, the same outputs in this process and on worker processes, failures that reach the
+caller as themselves, a dead worker that fails the report instead of hanging it, and progress
+lines for steps that overlap."""
+
+from __future__ import annotations
+
+import io
+import os
+import signal
+import time
+
+import pytest
+
+from hcctrl.app.report.execution import Task, WorkerPool, _Schedule, execute
+from hcctrl.app.report.progress import Progress
+from hcctrl.errors import ConfigError
+
+
+# task functions: module level, so that spawned workers import them by name
+def double(x: float) -> float:
+    return 2.0 * x
+
+
+def add(*values: float) -> float:
+    return sum(values)
+
+
+def pid() -> int:
+    return os.getpid()
+
+
+def refuse(value: float) -> None:
+    raise ConfigError("load.mass_kg", value, "expected a number > 0 [kg]")
+
+
+def die() -> None:
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+def nap(seconds: float) -> float:
+    time.sleep(seconds)
+    return seconds
+
+
+def _tasks() -> list[Task]:
+    """A diamond and a chain over two steps: a -> (b, c) -> d, e alone."""
+    return [Task("d", "sum", add, (1.0,), needs=("b", "c")),
+            Task("a", "first", double, (1.0,)),
+            Task("b", "first", double, (), needs=("a",)),
+            Task("c", "sum", add, (10.0,), needs=("a",)),
+            Task("e", "first", double, (5.0,))]
+
+
+def _quiet() -> Progress:
+    return Progress(3, quiet=True)
+
+
+@pytest.fixture(scope="module")
+def pool():
+    with WorkerPool(2) as workers:
+        yield workers
+
+
+def test_each_task_runs_once_after_its_needs_and_outputs_follow_the_task_order():
+    out = execute(_tasks(), _quiet())
+    assert out == {"d": 1.0 + 4.0 + 12.0, "a": 2.0, "b": 4.0, "c": 12.0, "e": 10.0}
+    assert list(out) == ["d", "a", "b", "c", "e"]
+
+
+def test_worker_processes_give_the_same_outputs(pool):
+    assert execute(_tasks(), _quiet(), pool) == execute(_tasks(), _quiet())
+
+
+def test_the_tasks_run_in_the_worker_processes(pool):
+    out = execute([Task(f"p{i}", "pids", pid) for i in range(6)], _quiet(), pool)
+    workers = {w.process.pid for w in pool.workers}
+    assert set(out.values()) <= workers and os.getpid() not in out.values()
+
+
+def test_an_error_in_a_worker_reaches_the_caller_as_itself(pool):
+    with pytest.raises(ConfigError) as info:
+        execute([Task("bad", "refuse", refuse, (-1.0,))], _quiet(), pool)
+    assert info.value.field == "load.mass_kg" and info.value.value == -1.0
+    assert any("report worker" in note and "refuse" in note for note in info.value.__notes__)
+    # the pool is still usable afterwards
+    assert execute([Task("a", "first", double, (2.0,))], _quiet(), pool) == {"a": 4.0}
+
+
+def test_a_worker_that_dies_fails_the_report_naming_its_task():
+    with pytest.raises(RuntimeError, match="'killed'"), WorkerPool(1) as workers:
+        execute([Task("killed", "die", die)], _quiet(), workers)
+
+
+def test_invalid_graphs_are_refused():
+    with pytest.raises(ValueError, match="duplicate"):
+        execute([Task("a", "s", pid), Task("a", "s", pid)], _quiet())
+    with pytest.raises(ValueError, match="needs 'x'"):
+        execute([Task("a", "s", pid, needs=("x",))], _quiet())
+    with pytest.raises(ValueError, match="cycle"):
+        execute([Task("a", "s", add, needs=("b",)), Task("b", "s", add, needs=("a",))],
+                _quiet())
+
+
+def test_the_task_heading_the_longest_chain_starts_first():
+    tasks = [Task("short", "s", pid, cost=1.0),
+             Task("long", "s", pid, cost=2.0),
+             Task("after_long", "s", pid, needs=("long",), cost=5.0)]
+    schedule = _Schedule(tasks, _quiet(), parallel=True)
+    assert schedule.next_task().key == "long"  # 2 + 5 ahead of 1
+    assert _Schedule(tasks, _quiet(), parallel=False).next_task().key == "short"  # as given
+
+
+def test_while_the_plant_compiles_the_other_workers_take_linear_work():
+    tasks = [Task("linear", "s", pid, cost=1.0),
+             Task("run1", "r", pid, plant=True, cost=2.0),
+             Task("run2", "r", pid, plant=True, cost=3.0)]
+    schedule = _Schedule(tasks, _quiet(), parallel=True)
+    first = schedule.next_task()
+    schedule.start(first)
+    assert first.key == "run2"
+    assert schedule.next_task().key == "linear"  # not run1: it would compile the plant again
+    schedule.finish(first, None, 1.0)
+    assert schedule.next_task().key == "run1"  # compiled and cached: by rank again
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_overlapping_steps_print_their_lines_as_they_end(pool):
+    stream = io.StringIO()
+    progress = Progress(3, stream=stream)
+    tasks = [Task("slow", "slow step", nap, (0.6,)),
+             Task("quick1", "quick step", nap, (0.05,)),
+             Task("quick2", "quick step", nap, (0.05,))]
+    execute(tasks, progress, pool)
+    lines = stream.getvalue().splitlines()
+    assert lines[0].startswith("[ 1/3] quick step ...") and lines[0].endswith(" s")
+    assert lines[1].startswith("[ 2/3] slow step ...")
+    assert float(lines[1].split("...")[1].removesuffix(" s")) >= 0.6 - 0.05
+    with progress.step("writing"):
+        pass
+    assert stream.getvalue().splitlines()[-1].startswith("[ 3/3] writing ... ")
+
+
+def test_a_terminal_shows_the_running_steps_and_clears_them():
+    stream = _Terminal()
+    progress = Progress(1, stream=stream)
+    progress.running(["lowering", "robustness"])
+    assert stream.getvalue().endswith("running: lowering; robustness")
+    progress.finished("lowering", 1.0)
+    text = stream.getvalue()
+    assert "[ 1/1] lowering ... 1.0 s\n" in text and text.endswith("running: lowering; robustness")
+    progress.running([])
+    assert stream.getvalue().endswith("\r\033[K")
+    quiet = _Terminal()
+    Progress(1, quiet=True, stream=quiet).running(["x"])
+    assert quiet.getvalue() == ""
