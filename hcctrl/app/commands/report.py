@@ -35,8 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="add the operability map of the `hcctrl sweep` in DIR")
     parser.add_argument("--workers", type=int, default=_cpus(), metavar="N",
                         help="compute on N worker processes in parallel (default: the CPUs "
-                             "available, here %(default)s); 1 computes in this process, one "
-                             "step after the other")
+                             "available); 1 computes in this process, one task after the other")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress display; print only the final path")
 
