@@ -49,6 +49,9 @@ LOWERING_GAIN_MODES = ("scheduled", "fixed", "p-only")
 THESIS_STATIC_FORCE: dict[str, Any] = {"controller.load_mass_uncertainty": 0.0,
                                        "controller.force_reference_time_s": 1e5,
                                        "controller.integral_leak_time_s": 1e5}
+# The controller of a sweep's cells (``hcctrl sweep --gains``): the tension feedback the design
+# recommends at each cell's length, or the config's controller as it is
+SWEEP_GAIN_MODES = ("recommended", "configured")
 
 
 @dataclass(frozen=True)

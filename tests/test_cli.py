@@ -56,7 +56,8 @@ NUMERICAL_STACK = ("numpy", "scipy", "control", "matplotlib", "numba", "reportla
 
 
 @pytest.mark.parametrize("argv", [["--help"], ["config"], ["config", "--json"],
-                                  ["design", "--help"], ["report", "--help"]])
+                                  ["design", "--help"], ["report", "--help"], ["sweep", "--help"],
+                                  ["window", "--help"]])
 def test_the_command_line_answers_without_the_numerical_stack(argv):
     """Issue 15: `hcctrl --help` and `hcctrl config` answer at once; the parser is built
     without importing numpy, scipy, python-control, matplotlib or numba (each command imports

@@ -9,6 +9,8 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from hcctrl.errors import ConfigError
+
 if TYPE_CHECKING:
     from hcctrl.config import Config
 
@@ -33,6 +35,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              f"earlier report (default {DEFAULT_OUT}/)")
     parser.add_argument("--sweep", metavar="DIR",
                         help="add the operability map of the `hcctrl sweep` in DIR")
+    parser.add_argument("--hindcast", metavar="FILE",
+                        help="with --sweep: add the weather-window section, waiting on weather "
+                             "per month at this hindcast's site (the formats of `hcctrl "
+                             "window`; T_POP the configured lowering, T_C = T_POP)")
+    parser.add_argument("--alpha", metavar="FILE",
+                        help="with --hindcast: judge against OP_WF = alpha x OP_LIM from this "
+                             "alpha table (`hcctrl window --alpha`)")
     parser.add_argument("--workers", type=int, default=_cpus(), metavar="N",
                         help="compute on N worker processes in parallel (default: the CPUs "
                              "available); 1 computes in this process, one task after the other")
@@ -53,18 +62,23 @@ def run(args: argparse.Namespace, config: Config) -> int:
     from hcctrl.app.report.output import staged_folder
     from hcctrl.app.report.progress import Progress
     from hcctrl.app.sweep import load_sweep
-    from hcctrl.errors import ConfigError
     from hcctrl.jsonout import dumps
     from sim.run import check_run_size
 
     if args.workers < 1:
         raise ConfigError("--workers", args.workers, "expected an integer >= 1")
+    if args.hindcast and not args.sweep:
+        raise ConfigError("--hindcast", args.hindcast, "needs --sweep DIR (its operation limit)")
+    if args.alpha and not args.hindcast:
+        raise ConfigError("--alpha", args.alpha, "needs --hindcast FILE")
     out = Path(args.out)
     started = time.perf_counter()
     sweep = (args.sweep, load_sweep(args.sweep)) if args.sweep else None
+    weather = _weather(args, config, sweep[1]) if args.hindcast else None
     check_run_size(config)  # a run too long or too large fails now, not after the design
     # fails before any computing if out is not writable or holds anything but a report
-    with staged_folder(out, input_files(config)) as stage, contextlib.ExitStack() as workers:
+    inputs = [*input_files(config), *(Path(p) for p in (args.hindcast, args.alpha) if p)]
+    with staged_folder(out, inputs) as stage, contextlib.ExitStack() as workers:
         # the workers import the numerical stack while this process does (started first)
         pool = (workers.enter_context(WorkerPool(args.workers)) if args.workers > 1 else None)
         import matplotlib
@@ -77,7 +91,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
         from hcctrl.app.report.sections import document
         from hcctrl.app.report.summary import summary_json
 
-        tasks = report_tasks(config, FigureFolder(stage / "figures"), sweep)
+        tasks = report_tasks(config, FigureFolder(stage / "figures"), sweep, weather)
         progress = Progress(step_count(tasks) + 1, quiet=args.quiet)  # + writing the files
         progress.note(f"computing on {args.workers} worker processes: the steps overlap, each "
                       "prints its own compute time when it ends" if pool is not None else
@@ -94,3 +108,13 @@ def run(args: argparse.Namespace, config: Config) -> int:
     print(f"report written in {time.perf_counter() - started:.1f} s: "
           f"open {(out / 'report.html').resolve()}")
     return 0
+
+
+def _weather(args: argparse.Namespace, config: Config, sweep):
+    """The hindcast's weather windows, computed (and any bad input refused) before the report."""
+    from hcctrl.app.window import hindcast_analysis, window_setup
+    from hcctrl.weather_restricted import read_alpha_table
+
+    alpha = read_alpha_table(args.alpha) if args.alpha else None
+    return hindcast_analysis(window_setup(args.sweep, sweep, config, alpha_table=alpha),
+                             args.hindcast)

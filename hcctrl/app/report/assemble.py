@@ -37,7 +37,7 @@ from hcctrl.app.linearization_check import (
     linearization_figure,
 )
 from hcctrl.app.lowering import lowering_run
-from hcctrl.app.report.document import Figure
+from hcctrl.app.report.document import Figure, Section
 from hcctrl.app.report.drift import drift_study
 from hcctrl.app.report.execution import Task, WorkerPool, execute
 from hcctrl.app.report.figures import FigureFolder, new_figure
@@ -47,6 +47,7 @@ from hcctrl.app.report.lowering import LoweringStudy, lowering_figure
 from hcctrl.app.report.plan import (
     THESIS_SCHEDULED_LENGTHS_M,
     THESIS_TENSION_LENGTHS_M,
+    RunRecord,
     exact_tension_run,
     recommended_tension_run,
     run_spec,
@@ -69,7 +70,9 @@ from hcctrl.app.report.robustness import (
 from hcctrl.app.report.sensing import SensingStudy, sensing_cell, sensing_cells, spool_loop
 from hcctrl.app.report.sweep_section import sweep_section
 from hcctrl.app.report.verdicts import comparisons, design_verdict, thesis_checks
+from hcctrl.app.report.weather_section import weather_section
 from hcctrl.app.sweep import SweepResult
+from hcctrl.app.window import HindcastAnalysis
 from hcctrl.config import Config, load_config
 from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave
 from hcctrl.sea_report import SeaReport, sea_report
@@ -77,8 +80,8 @@ from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
 
 TIP_EXCERPT_S = 120.0  # the crane-tip heave figure shows the first this many seconds [s]
 DESIGN, SCHEDULE, PREDICTIONS = "design", "schedule", "predictions"
-SEA, LINEARIZATION, ROBUST, DRIFT, SPOOL, SWEEP = ("sea", "linearization", "robust", "drift",
-                                                   "spool", "sweep")
+SEA, LINEARIZATION, ROBUST, DRIFT, SPOOL = "sea", "linearization", "robust", "drift", "spool"
+SWEEP, WEATHER = "sweep", "weather"
 # Steps (progress lines) of the tasks; a verification run is a step of its own
 STEP_DESIGN = "linear design"
 STEP_SEA = "sea state and crane-tip motion"
@@ -90,6 +93,7 @@ STEP_DRIFT = "tension feedback on a 5 % load-mass error"
 STEP_ROBUST = "robustness over the parameter uncertainty"
 STEP_SENSING = "sensing and valve: delay, feedforward, compensation, spool"
 STEP_SWEEP = "operability map of the sweep"
+STEP_WEATHER = "weather windows at the hindcast's site"
 # Relative compute times (a 600 s verification run with its figures = 1): the order of work
 COST_SCHEDULE, COST_ROBUST, COST_LOWERING = 3.0, 3.0, 4.0
 COST_FIGURE, COST_LINEAR, COST_BARE_RUN = 0.3, 0.5, 0.4
@@ -156,6 +160,15 @@ def schedule_figure(figs: FigureFolder, schedule: TensionSchedule) -> Figure:
                      "length")
 
 
+def operability_section(result: SweepResult, folder: str, figs: FigureFolder, config: Config,
+                        irregular_p: RunRecord, irregular_tension: RunRecord
+                        ) -> tuple[Section, dict[str, Any]]:
+    """:func:`~hcctrl.app.report.sweep_section.sweep_section` on the report's two irregular-sea
+    runs."""
+    return sweep_section(result, folder, figs.save, config,
+                         {"irregular_p": irregular_p, "irregular_tension": irregular_tension})
+
+
 def linearization_study(config: Config, figs: FigureFolder
                         ) -> tuple[LinearizationCheck, Figure]:
     """The plant linearised at rest against (6.33), and its Bode overlay."""
@@ -171,7 +184,8 @@ def linearization_study(config: Config, figs: FigureFolder
 
 
 def report_tasks(config: Config, figs: FigureFolder,
-                 sweep: tuple[str, SweepResult] | None = None) -> list[Task]:
+                 sweep: tuple[str, SweepResult] | None = None,
+                 weather: HindcastAnalysis | None = None) -> list[Task]:
     """Every computation of the report of ``config``, in document order.
 
     Parameters
@@ -181,6 +195,8 @@ def report_tasks(config: Config, figs: FigureFolder,
         Where the figures are saved.
     sweep : (str, SweepResult), optional
         A sweep folder and its results: the operability section.
+    weather : HindcastAnalysis, optional
+        The sweep's weather windows at a hindcast's site: the weather-window section.
     """
     tasks = [
         Task(DESIGN, STEP_DESIGN, linear_design, (config,), cost=COST_LINEAR),
@@ -233,8 +249,13 @@ def report_tasks(config: Config, figs: FigureFolder,
                           () if same is None else (same,), plant=same is None,
                           cost=COST_BARE_RUN if same is None else 0.1))
     tasks.append(Task(SPOOL, STEP_SENSING, spool_loop, (config, figs), cost=COST_FIGURE))
-    if sweep is not None:
-        tasks.append(Task(SWEEP, STEP_SWEEP, sweep_section, (sweep[1], sweep[0], figs.save),
+    if sweep is not None:  # with a run of its own (the passive system alone)
+        tasks.append(Task(SWEEP, STEP_SWEEP, operability_section, (sweep[1], sweep[0], figs,
+                                                                   config),
+                          ("run:irregular_p", "run:irregular_tension"), plant=True,
+                          cost=4 * COST_FIGURE + COST_BARE_RUN))
+    if weather is not None:
+        tasks.append(Task(WEATHER, STEP_WEATHER, weather_section, (weather, figs.save),
                           cost=COST_FIGURE))
     return tasks
 
@@ -276,7 +297,7 @@ def _collect(config: Config, out: Mapping[str, Any]) -> ReportResults:
         design_figures={name: out[f"figure:{name}"]
                         for name in (*DESIGN_FIGURE_CAPTIONS, "tension_schedule")},
         linearization_figure=lin_figure, lowering=lowering, drift=out[DRIFT],
-        robustness=robustness, sensing=sensing, sweep=out.get(SWEEP))
+        robustness=robustness, sensing=sensing, sweep=out.get(SWEEP), weather=out.get(WEATHER))
 
 
 def build_report(config: Config, tasks: list[Task], progress: Progress,

@@ -61,6 +61,9 @@ class ReportResults:
     sweep : (Section, dict), optional
         With ``--sweep``: the operability section and its ``summary.json`` entry
         (:mod:`~hcctrl.app.report.sweep_section`).
+    weather : (Section, dict), optional
+        With ``--hindcast``: the weather-window section and its ``summary.json`` entry
+        (:mod:`~hcctrl.app.report.weather_section`).
     """
 
     config: Config
@@ -82,3 +85,4 @@ class ReportResults:
     robustness: RobustnessStudy
     sensing: SensingStudy
     sweep: tuple[Section, dict[str, Any]] | None = None
+    weather: tuple[Section, dict[str, Any]] | None = None

@@ -319,8 +319,7 @@ def document(r: ReportResults) -> Document:
         sections.append(_thesis_section(r))
     sections += [lowering_section(r.lowering), drift_section(r.drift),
                  robustness_section(r.robustness), sensing_section(r.sensing)]
-    if r.sweep is not None:
-        sections.append(r.sweep[0])
+    sections += [extra[0] for extra in (r.sweep, r.weather) if extra is not None]
     return Document(title="hcctrl design report",
                     subtitle=f"Heave compensator, {r.config.load.mass_kg / 1e3:g} t on "
                              f"{r.config.cable.length_m:g} m — config {r.config.source}",
