@@ -25,6 +25,7 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -77,13 +78,20 @@ def _run(tree: Path, cache: Path, workdir: Path, extra: list[str]) -> Run:
     env = {**os.environ, "PYTHONPATH": str(tree), "NUMBA_CACHE_DIR": str(cache),
            "MPLBACKEND": "Agg"}
     started = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "hcctrl", "report", "--out", str(out), *extra],
-                          cwd=workdir, env=env, capture_output=True, text=True)
+    proc = subprocess.Popen([sys.executable, "-m", "hcctrl", "report", "--out", str(out),
+                             *extra], cwd=workdir, env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        _, stderr = proc.communicate()
+    except BaseException:
+        proc.terminate()  # the report removes its staging folder and ends its workers
+        proc.wait()
+        raise
     wall = time.perf_counter() - started
     if proc.returncode != 0:
-        raise SystemExit(f"report in {tree} failed ({proc.returncode}):\n{proc.stderr}")
+        raise SystemExit(f"report in {tree} failed ({proc.returncode}):\n{stderr}")
     run = Run(wall)
-    for line in proc.stderr.splitlines():
+    for line in stderr.splitlines():
         m = STEP_LINE.match(line.strip())
         if m:
             run.steps[m["name"]] = run.steps.get(m["name"], 0.0) + float(m["seconds"])
@@ -125,6 +133,7 @@ def main() -> int:
     args = parser.parse_args()
     if args.warm < 1:
         parser.error("--warm must be >= 1")
+    signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # cleans up
     extra = [] if args.workers is None else ["--workers", str(args.workers)]
     with tempfile.TemporaryDirectory(prefix="bench-report-") as tmp:
         tmp_path = Path(tmp)

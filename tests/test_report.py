@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from pathlib import Path
 
 import pytest
 
@@ -13,6 +14,12 @@ from hcctrl.app.cli import main
 from hcctrl.app.report.output import MARKER
 
 VOLATILE = {"wall_time_s", "files"}  # timing and written paths differ between processes
+README = Path(__file__).resolve().parents[1] / "README.md"
+SUMMARY_KEYS = ("hcctrl_version", "config_source", "config", "sea", "design",
+                "tension_gain_schedule", "linearization", "simulations",
+                "prediction_vs_verification", "thesis_checks", "lowering", "tension_drift",
+                "robustness", "sensing_and_valve", "sweep", "weather_window", "verdict",
+                "figures", "wall_time_s")
 
 
 def _normalise(value):
@@ -73,6 +80,22 @@ def test_report_hindcast_needs_a_sweep(tmp_path, capsys):
     assert main(["report", "--hindcast", str(tmp_path / "h.csv"), "--out",
                  str(tmp_path / "r")]) == 2
     assert "--sweep" in capsys.readouterr().err and not (tmp_path / "r").exists()
+
+
+def test_summary_keys_are_the_documented_ones(report):
+    """summary.json's keys, in order, and the nested ones the README names, stay stable."""
+    summary = json.loads((report / "summary.json").read_text())
+    assert tuple(summary) == SUMMARY_KEYS
+    text = README.read_text(encoding="utf-8")
+    documented = text[text.index("**`summary.json`** (report):"):]
+    documented = documented[:documented.index("\n\n")]
+    nested = [*summary["simulations"]["regular"], *summary["lowering"],
+              *(k for k in summary["sensing_and_valve"] if k != "cases"),
+              *summary["sensing_and_valve"]["cases"][0], *summary["verdict"],
+              *summary["verdict"]["checks"][0], *summary["sweep"],
+              *summary["sweep"]["dynamic_amplification"]]
+    missing = [k for k in (*SUMMARY_KEYS, *nested) if f"`{k}`" not in documented]
+    assert not missing, f"summary.json keys missing from the README: {missing}"
 
 
 def test_report_of_a_folder_without_a_sweep_fails_before_computing(tmp_path, capsys):

@@ -8,6 +8,8 @@ from __future__ import annotations
 import io
 import os
 import signal
+import subprocess
+import sys
 import time
 
 import pytest
@@ -158,3 +160,40 @@ def test_a_terminal_shows_the_running_steps_and_clears_them():
     quiet = _Terminal()
     Progress(1, quiet=True, stream=quiet).running(["x"])
     assert quiet.getvalue() == ""
+
+
+_ORPHAN = """
+import sys, time
+from hcctrl.app.report.execution import Task, WorkerPool, execute
+from hcctrl.app.report.progress import Progress
+import test_report_execution as t
+with WorkerPool(1) as pool:
+    print(execute([Task("pid", "pid", t.pid)], Progress(1, quiet=True), pool)["pid"], flush=True)
+    execute([Task("nap", "nap", t.nap, (600.0,))], Progress(1, quiet=True), pool)
+"""
+
+
+def _running(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return next(line for line in f if line.startswith("State:")).split()[1] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads /proc (Linux)")
+def test_a_worker_ends_when_the_report_is_killed():
+    """SIGKILL leaves the report no time to end its workers: a worker in the middle of a
+    task ends by itself."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [os.path.dirname(__file__), os.path.dirname(os.path.dirname(__file__))])}
+    proc = subprocess.Popen([sys.executable, "-c", _ORPHAN], stdout=subprocess.PIPE, text=True,
+                            env=env)
+    worker = int(proc.stdout.readline())
+    assert _running(worker)
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 30.0
+    while _running(worker) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not _running(worker)

@@ -21,13 +21,14 @@ holds one task at a time, so that
 
 A worker that dies (killed, out of memory) fails the report with an error naming its task,
 never a hang; an exception raised in a task reaches the caller as itself, its worker
-traceback added as a note.
+traceback added as a note. A worker ends by itself when this process ends, even killed.
 """
 
 from __future__ import annotations
 
 import importlib
 import multiprocessing
+import os
 import pickle
 import signal
 import threading
@@ -194,9 +195,19 @@ def _portable(exc: BaseException, where: str) -> BaseException:
     return RuntimeError(f"{type(exc).__name__} in a report worker, {where}:\n{text}")
 
 
+def _exit_with(parent: multiprocessing.process.BaseProcess) -> None:
+    """End this worker when ``parent`` ends, however it ended (even SIGKILL, which leaves it
+    no time to end its workers)."""
+    parent.join()
+    os._exit(1)
+
+
 def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
     # Ctrl-C reaches the whole process group: the parent alone handles it (and ends us)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = multiprocessing.parent_process()
+    if parent is not None:
+        threading.Thread(target=_exit_with, args=(parent,), daemon=True).start()
     import matplotlib
 
     matplotlib.use("Agg")
