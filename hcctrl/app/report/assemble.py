@@ -23,9 +23,9 @@ from typing import Any, Mapping
 
 from matplotlib.figure import Figure as MplFigure
 
+from analysis.controller_resolution import resolved_position_gain
 from analysis.design import DesignReport
 from analysis.design import design as linear_design
-from analysis.loop import configured_gains
 from analysis.plots import FIGURES as DESIGN_FIGURES
 from analysis.plots import plot_tension_schedule
 from analysis.robust import robust_design
@@ -53,6 +53,7 @@ from hcctrl.app.report.plan import (
     run_spec,
     scheduled_tension_run,
     takes_recommended_gains,
+    thesis_exact_schedule,
     thesis_specs,
     verification_specs,
 )
@@ -74,12 +75,14 @@ from hcctrl.app.report.weather_section import weather_section
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.window import HindcastAnalysis
 from hcctrl.config import Config, load_config
+from hcctrl.controller import velocity_feedforward_gain
 from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave
 from hcctrl.sea_report import SeaReport, sea_report
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
 
 TIP_EXCERPT_S = 120.0  # the crane-tip heave figure shows the first this many seconds [s]
-DESIGN, SCHEDULE, PREDICTIONS = "design", "schedule", "predictions"
+DESIGN, SCHEDULE, PREDICTIONS, EXACT_SCHEDULE = ("design", "schedule", "predictions",
+                                                 "exact_schedule")
 SEA, LINEARIZATION, ROBUST, DRIFT, SPOOL = "sea", "linearization", "robust", "drift", "spool"
 SWEEP, WEATHER = "sweep", "weather"
 # Steps (progress lines) of the tasks; a verification run is a step of its own
@@ -117,8 +120,11 @@ def _is_baseline(config: Config) -> bool:
 
 def configured_schedule(config: Config) -> TensionSchedule:
     """The tension-gain schedule over :data:`analysis.tension_feedback.SCHEDULE_LENGTHS_M` at
-    the configured position gain (as the design resolves it)."""
-    return tension_gain_schedule(config, linearize_servo(config), configured_gains(config).kp)
+    the configured K_p and K_v (as the design resolves them)."""
+    lin = linearize_servo(config)
+    return tension_gain_schedule(config, lin, resolved_position_gain(config),
+                                 velocity_feedforward_gain=velocity_feedforward_gain(
+                                     config, lin.velocity_gain_1_s))
 
 
 def sea_study(config: Config, figs: FigureFolder) -> tuple[SeaReport, tuple[Figure, ...]]:
@@ -228,9 +234,11 @@ def report_tasks(config: Config, figs: FigureFolder,
         tasks += [Task(f"run:thesis_irregular_tension_{int(length)}m", STEP_THESIS,
                        scheduled_tension_run, (config, length), (SCHEDULE,), plant=True,
                        cost=COST_BARE_RUN) for length in THESIS_SCHEDULED_LENGTHS_M]
+        tasks.append(Task(EXACT_SCHEDULE, STEP_THESIS, thesis_exact_schedule, (config,),
+                          cost=COST_SCHEDULE / 3))
         tasks += [Task(f"run:thesis_exact_tension_{int(length)}m", STEP_THESIS,
-                       exact_tension_run, (config, length), plant=True,
-                       cost=COST_BARE_RUN + COST_LINEAR) for length in THESIS_TENSION_LENGTHS_M]
+                       exact_tension_run, (config, length), (EXACT_SCHEDULE,), plant=True,
+                       cost=COST_BARE_RUN) for length in THESIS_TENSION_LENGTHS_M]
     lowering = [f"lowering:{mode}" for mode in LOWERING_MODES]
     tasks += [Task(key, STEP_LOWERING, lowering_run, (config, mode), (SCHEDULE,), plant=True,
                    cost=COST_LOWERING) for key, mode in zip(lowering, LOWERING_MODES)]

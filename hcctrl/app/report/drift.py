@@ -8,17 +8,17 @@ the drift remedy, in the nonlinear plant (issue 10).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
 from matplotlib.figure import Figure as MplFigure
 
-from analysis.loop import proportional_gain_6db
-from analysis.tension_feedback import recommended_tension_gains
+from analysis.controller_resolution import recommended_tension_design, resolve_controller
+from analysis.tension_feedback import TensionGainPoint
 from hcctrl.app.report.document import Figure, Paragraph, Section
 from hcctrl.app.report.figures import FigureFolder
 from hcctrl.config import Config
-from hcctrl.controller import ControllerGains, resolve_gains
+from hcctrl.controller import ControllerGains
 from sim import run_simulation
 from sim.metrics import Metrics, compute_metrics
 
@@ -36,9 +36,13 @@ class DriftStudy:
     ----------
     config : Config
         The report's config.
+    design : TensionGainPoint
+        The tension design for a load-mass estimate with this error (its status and binding
+        constraint are reported).
     remedy : ControllerGains
-        The recommended tension gains with the configured drift remedy; the plain integral
-        is the same without it.
+        Its tension gains and drift remedy (where the design has none admissible, those of the
+        design without the binding constraint); the plain integral is the same without the
+        remedy.
     metrics : mapping
         :data:`PLAIN`, :data:`REMEDY` -> metrics of the run.
     figure : Figure
@@ -46,6 +50,7 @@ class DriftStudy:
     """
 
     config: Config
+    design: TensionGainPoint
     remedy: ControllerGains
     metrics: Mapping[str, Metrics]
     figure: Figure
@@ -59,8 +64,9 @@ class DriftStudy:
 
 
 def drift_study(config: Config, figs: FigureFolder) -> DriftStudy:
-    """Two runs of the configured sea with a 5 % load-mass error: the recommended tension gains
-    with a plain integral (F_c0 fixed at the estimate) and with the remedy.
+    """Two runs of the configured sea with a 5 % load-mass error: the tension gains the design
+    gives for that estimate with a plain integral (F_c0 fixed at the estimate) and with the
+    remedy.
 
     Parameters
     ----------
@@ -68,14 +74,22 @@ def drift_study(config: Config, figs: FigureFolder) -> DriftStudy:
     figs : FigureFolder
         Where the figure is saved.
     """
-    remedy = resolve_gains(config, proportional_gain_6db(config))
-    k_i, k_pt = recommended_tension_gains(config)
-    remedy = ControllerGains(kp=remedy.kp, tension_integral_gain=k_i,
-                             tension_proportional_gain=k_pt,
-                             force_reference_time_s=remedy.force_reference_time_s,
-                             integral_leak_time_s=remedy.integral_leak_time_s)
-    today = ControllerGains(kp=remedy.kp, tension_integral_gain=k_i,
-                            tension_proportional_gain=k_pt)
+    # the design for the load-mass estimate with this error: it meets the piston band but not
+    # the load-drift bound (the reason for the measured estimate), so the design without that
+    # bound is the remedy shown
+    load_mass = config.replace(**{"controller.static_force_estimate": "load-mass",
+                                  "controller.load_mass_uncertainty": abs(MASS_ERROR)})
+    point = recommended_tension_design(load_mass)
+    if point.status == "ok" or point.without_binding is None:
+        gains, remedy_s = point.gains, point.remedy_s
+    else:
+        alt = point.without_binding
+        gains = (alt.integral_gain, alt.proportional_gain)
+        remedy_s = (alt.force_reference_time_s, alt.integral_leak_time_s)
+    remedy = replace(resolve_controller(config, tension="off"), tension_integral_gain=gains[0],
+                     tension_proportional_gain=gains[1], force_reference_time_s=remedy_s[0],
+                     integral_leak_time_s=remedy_s[1])
+    today = replace(remedy, force_reference_time_s=math.inf, integral_leak_time_s=math.inf)
     run_config = config.replace(**{
         "sim.duration_s": DURATION_S, "sim.transient_s": min(config.sim.transient_s, 60.0),
         "controller.load_mass_estimate_kg": (1.0 + MASS_ERROR) * config.load.mass_kg})
@@ -97,14 +111,14 @@ def drift_study(config: Config, figs: FigureFolder) -> DriftStudy:
 
     figure = figs.save(FIGURE_NAME, draw, "Piston position with a 5 % load-mass error: plain "
                                           "integral against the drift remedy (dashed: end stops)")
-    return DriftStudy(config=config, remedy=remedy,
+    return DriftStudy(config=config, design=point, remedy=remedy,
                       metrics={name: compute_metrics(r) for name, r in results.items()},
                       figure=figure)
 
 
 def drift_section(study: DriftStudy) -> Section:
     """The section "Tension feedback on a wrong static force"."""
-    config, remedy = study.config, study.remedy
+    config, remedy, point = study.config, study.remedy, study.design
     text = "; ".join(f"{name}: mean x_p {m.piston_mean_m:+.3f} m, end stop "
                      f"{'hit' if m.end_stop_hit else 'not reached'}, attenuation "
                      f"{100 * m.attenuation:.1f} %" for name, m in study.metrics.items()
@@ -112,8 +126,12 @@ def drift_section(study: DriftStudy) -> Section:
     return Section("Tension feedback on a wrong static force", [
         Paragraph(f"The controller believes a load {100 * -MASS_ERROR:g} % lighter than it is "
                   f"(controller.load_mass_estimate_kg), configured sea, {config.cable.length_m:g} "
-                  f"m, the recommended K_I = {remedy.tension_integral_gain:.3g} m/(N s), K_P = "
-                  f"{remedy.tension_proportional_gain:.3g} m/N. With a "
+                  f"m, the K_I = {remedy.tension_integral_gain:.3g} m/(N s), K_P = "
+                  f"{remedy.tension_proportional_gain:.3g} m/N the design gives "
+                  "for a 5 % load-mass estimate (controller.static_force_estimate = "
+                  f"\"load-mass\": {point.status}"
+                  + (f", {point.binding_constraint} binding; the design without it" if
+                     point.status != "ok" else "") + "). With a "
                   "plain integral the static-force error is integrated into a piston drift "
                   "K_I·ΔF; with the remedy (F_c0 tracked with T_f = "
                   f"{remedy.force_reference_time_s:g} s, integral leak T_a = "

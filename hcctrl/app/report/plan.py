@@ -11,8 +11,10 @@ from typing import Any
 
 from matplotlib.figure import Figure as MplFigure
 
+from analysis.controller_resolution import resolved_position_gain
 from analysis.design import DesignReport
-from analysis.tension_feedback import TensionSchedule, recommended_tension_gains
+from analysis.servo import linearize_servo
+from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
 from hcctrl.app.report.document import Figure
 from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
 from hcctrl.app.runs import VerificationRun, set_arguments, verification_run
@@ -136,11 +138,19 @@ def thesis_tension_spec(schedule: TensionSchedule, length_m: float) -> RunSpec:
                     "controller.tension_proportional_gain": k_pt})
 
 
-def thesis_exact_tension_spec(config: Config, length_m: float) -> RunSpec:
-    """The thesis run with tension feedback at ``length_m`` on the thesis's own assumption of an
-    exact static force (:data:`~hcctrl.controller.THESIS_STATIC_FORCE`), with the gains the
-    design recommends under it (``thesis_exact_tension_*``; one tension design)."""
-    k_i, k_pt = recommended_tension_gains(config.replace(**THESIS_STATIC_FORCE), length_m)
+def thesis_exact_schedule(config: Config) -> TensionSchedule:
+    """The tension schedule at :data:`THESIS_TENSION_LENGTHS_M` on the thesis's own assumption
+    of an exact static force (:data:`~hcctrl.controller.THESIS_STATIC_FORCE`)."""
+    exact = config.replace(**THESIS_STATIC_FORCE)
+    return tension_gain_schedule(exact, linearize_servo(exact), resolved_position_gain(exact),
+                                 THESIS_TENSION_LENGTHS_M)
+
+
+def thesis_exact_tension_spec(exact_schedule: TensionSchedule, length_m: float) -> RunSpec:
+    """The thesis run with tension feedback at ``length_m`` on the exact static force, with the
+    gains the design recommends under it (``thesis_exact_tension_*``; ``exact_schedule``:
+    :func:`thesis_exact_schedule`)."""
+    k_i, k_pt = exact_schedule.recommended_gains(length_m)
     return RunSpec(f"thesis_exact_tension_{int(length_m)}m",
                    f"Irregular sea, tension feedback, exact F_c0 (thesis), {length_m:g} m",
                    {**THESIS_STATIC_FORCE, "sea.kind": "irregular", "cable.length_m": length_m,
@@ -194,6 +204,7 @@ def scheduled_tension_run(config: Config, length_m: float, schedule: TensionSche
     return run_spec(thesis_tension_spec(schedule, length_m), config)
 
 
-def exact_tension_run(config: Config, length_m: float) -> RunRecord:
-    """The ``thesis_exact_tension_*`` run at ``length_m`` (its tension design included)."""
-    return run_spec(thesis_exact_tension_spec(config, length_m), config)
+def exact_tension_run(config: Config, length_m: float, exact_schedule: TensionSchedule
+                      ) -> RunRecord:
+    """The ``thesis_exact_tension_*`` run at ``length_m``."""
+    return run_spec(thesis_exact_tension_spec(exact_schedule, length_m), config)

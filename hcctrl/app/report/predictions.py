@@ -14,7 +14,7 @@ from typing import Mapping
 
 import numpy as np
 
-from analysis import configured_gains
+from analysis import resolve_controller
 from analysis.design import DesignReport, predicted_attenuations
 from analysis.lift import cable_load_mode, lift_system
 from analysis.sea_inputs import tip_heave_spectrum
@@ -66,7 +66,7 @@ class RunPrediction:
 
 def predict_run(config: Config) -> RunPrediction:
     """The linear prediction of a run of ``config`` (as :func:`analysis.design` makes it)."""
-    lin, gains = linearize_servo(config), configured_gains(config)
+    lin, gains = linearize_servo(config), resolve_controller(config)
     w_tip, s_tip = tip_heave_spectrum(config)
     regular, irregular = predicted_attenuations(config, lin, gains, (w_tip, s_tip))
     return RunPrediction(config=config, servo=lin, gains=gains, regular=regular,

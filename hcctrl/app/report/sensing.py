@@ -23,9 +23,9 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from analysis.controller_resolution import resolve_controller
 from analysis.design import predicted_attenuations
 from analysis.loop import (
-    configured_gains,
     proportional_gain_for_margin,
     proportional_gain_for_margin_numeric,
     proportional_loop,
@@ -107,7 +107,7 @@ def sensing_cell(config: Config, record: RunRecord | None = None) -> tuple[float
     """(predicted, verified) attenuation of a cell's config: the design's prediction for its
     sea kind, and a nonlinear run (``record``'s when given: the same config's run)."""
     regular, irregular = predicted_attenuations(config, linearize_servo(config),
-                                                configured_gains(config),
+                                                resolve_controller(config),
                                                 tip_heave_spectrum(config))
     predicted = regular if config.sea.kind == "regular" else irregular
     run = record.run if record is not None else verification_run(config)
