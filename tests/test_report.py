@@ -76,6 +76,12 @@ def test_the_report_carries_the_limiting_hs_the_daf_and_the_weather_window(repor
     assert "Weather window" in html and "Limiting H_s" in html and "0027/ND" in html
 
 
+def test_report_needs_a_worker_at_least(tmp_path, capsys):
+    assert main(["report", "--workers", "0", "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err
+    assert "--workers" in err and ">= 1" in err and not (tmp_path / "r").exists()
+
+
 def test_report_hindcast_needs_a_sweep(tmp_path, capsys):
     assert main(["report", "--hindcast", str(tmp_path / "h.csv"), "--out",
                  str(tmp_path / "r")]) == 2
