@@ -5,7 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable
 
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure as MplFigure
+from PIL import Image
 
 from hcctrl.app.report.document import Figure
 
@@ -16,6 +19,18 @@ def new_figure(width: float = 8.0, height: float = 4.2) -> tuple[MplFigure, Any]
     """A figure with one axes and constrained layout (titles and legends stay inside)."""
     fig = MplFigure(figsize=(width, height), layout="constrained")
     return fig, fig.add_subplot()
+
+
+def save_png(fig: MplFigure, path: Path, dpi: int = FIGURE_DPI) -> None:
+    """Write ``fig`` as a PNG at ``dpi``, the pixels ``fig.savefig(path, dpi=dpi)`` writes.
+
+    Drawn once: ``savefig`` draws a figure with a layout engine twice (a pass of its own for
+    the layout), which is a quarter of the time of the report's figures.
+    """
+    fig.set_dpi(dpi)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    Image.fromarray(np.asarray(canvas.buffer_rgba())).save(path, format="png", dpi=(dpi, dpi))
 
 
 class FigureFolder:
@@ -31,12 +46,6 @@ class FigureFolder:
 
         fig = draw()
         path = self.folder / f"{name}.png"
-        fig.savefig(path, dpi=FIGURE_DPI)
+        save_png(fig, path)
         plt.close(fig)  # some plotters draw through pyplot, which would keep the figure
         return Figure(path, caption)
-
-    def adopt(self, path: Path, name: str, caption: str) -> Figure:
-        """Move an already written PNG in as ``<name>.png``."""
-        target = self.folder / f"{name}.png"
-        path.replace(target)
-        return Figure(target, caption)

@@ -7,7 +7,8 @@ Every run is the configured system with a few keys overridden; the overrides dou
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from functools import partial
+from typing import Any, Callable
 
 from matplotlib.figure import Figure as MplFigure
 
@@ -16,15 +17,17 @@ from analysis.design import DesignReport
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
 from hcctrl.app.report.document import Figure
-from hcctrl.app.report.figures import FIGURE_DPI, FigureFolder, new_figure
+from hcctrl.app.report.figures import FigureFolder, new_figure
 from hcctrl.app.runs import VerificationRun, set_arguments, verification_run
 from hcctrl.config import Config
 from hcctrl.controller import THESIS_STATIC_FORCE
-from sim.plots import plot_heave, save_run_figures
+from sim.plots import RUN_FIGURES, plot_heave
+from sim.result import SimulationResult
 
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
 FAULT_SETTLE_S = 30.0  # the fault runs' analysis window starts this long after the loss
 EXCERPT_S = 60.0  # length of the heave excerpt shown beside each whole-run plot [s]
+RUN_FIGURE_SIZE_IN = (8.0, 4.5)  # a run's figures, the size hcctrl simulate --out draws [in]
 CONFIGURED_RUNS = ("regular", "irregular_p", "irregular_tension")
 """The runs of the intact system (no fault), whose linear predictions are compared."""
 THESIS_SCHEDULED_LENGTHS_M = (100.0, 10.0)
@@ -158,7 +161,7 @@ def thesis_exact_tension_spec(exact_schedule: TensionSchedule, length_m: float) 
                     "controller.tension_proportional_gain": k_pt})
 
 
-def _heave_excerpt(result: Any) -> MplFigure:
+def _heave_excerpt(result: SimulationResult) -> MplFigure:
     fig, ax = new_figure(height=3.6)
     plot_heave(result, ax=ax)
     end = float(result.time_s[-1])
@@ -166,22 +169,28 @@ def _heave_excerpt(result: Any) -> MplFigure:
     return fig
 
 
+def _run_figure(plot: Callable[[SimulationResult, Any], Any], result: SimulationResult
+                ) -> MplFigure:
+    fig, ax = new_figure(*RUN_FIGURE_SIZE_IN)
+    plot(result, ax)
+    return fig
+
+
 def run_spec(spec: RunSpec, base: Config, figs: FigureFolder | None = None) -> RunRecord:
-    """Run one planned run; with its figures (and a heave excerpt) saved in ``figs`` if given."""
+    """Run one planned run; with its figures (:data:`sim.plots.RUN_FIGURES`, as ``hcctrl
+    simulate --out`` draws them, and a heave excerpt) saved in ``figs`` if given."""
     cfg = base.replace(**spec.overrides)
     run = verification_run(cfg)
     figures: list[Figure] = []
-    if figs is not None:
-        tmp = figs.folder / f".{spec.key}"
-        tmp.mkdir()
-        for name, path in save_run_figures(run.result, tmp, dpi=FIGURE_DPI).items():
-            figures.append(figs.adopt(path, f"{spec.key}_{name}",
-                                      f"{spec.title}: {name.replace('_', ' ')}"))
-            if name == "heave":  # a whole run is too dense to read the waves: add the last ones
-                figures.append(figs.save(f"{spec.key}_heave_excerpt",
-                                         lambda: _heave_excerpt(run.result),
-                                         f"{spec.title}: heave, last {EXCERPT_S:g} s"))
-        tmp.rmdir()
+    for name, plot in RUN_FIGURES.items() if figs is not None else ():
+        if name == "passive_pv" and not cfg.passive.enabled:
+            continue  # no p-V path without the passive cylinder
+        figures.append(figs.save(f"{spec.key}_{name}", partial(_run_figure, plot, run.result),
+                                 f"{spec.title}: {name.replace('_', ' ')}"))
+        if name == "heave":  # a whole run is too dense to read the waves: add the last ones
+            figures.append(figs.save(f"{spec.key}_heave_excerpt",
+                                     partial(_heave_excerpt, run.result),
+                                     f"{spec.title}: heave, last {EXCERPT_S:g} s"))
     return RunRecord(spec, cfg, run, tuple(figures))
 
 
