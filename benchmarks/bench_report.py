@@ -12,18 +12,22 @@ with its uncommitted changes) and run as ``python -m hcctrl report`` in a subpro
   ``--warm`` runs is shown, the two trees alternating so that the load of a shared machine
   falls on both).
 
-The wall time is the subprocess's, start to exit. The steps are the report's progress lines:
-run serially (the reference) a step's time is its wall time; run on worker processes the steps
-overlap and each line gives the step's own compute time, summed over its tasks, so they add
-up to more than the wall time. The machine's load is printed: on a shared machine compare the
-ratios, not the seconds.
+The wall time is the subprocess's, start to exit; the CPU time that of all its processes
+(the worker processes and the fork server included: this process adopts them as their
+reaper, Linux). The steps are the report's progress lines: the reference's are each step's
+wall time (one after the other); this checkout's each step's CPU time summed over its tasks
+(they overlap on the worker processes). On a machine that others load, the wall times tell
+what a user waited then; the CPU times, which the load hardly moves, what the work costs, and
+CPU / cores the wall time an idle machine would approach. The load is printed before and after.
 """
 
 from __future__ import annotations
 
 import argparse
+import ctypes
 import os
 import re
+import resource
 import shutil
 import signal
 import subprocess
@@ -34,15 +38,42 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+PR_SET_CHILD_SUBREAPER = 36  # prctl option (linux/prctl.h)
 STEP_LINE = re.compile(r"^\[\s*\d+/\d+\] (?P<name>.+?) \.\.\. ?(?P<seconds>[0-9.]+) s$")
 
 
 @dataclass
 class Run:
-    """One report run: wall time and per-step seconds."""
+    """One report run: wall time, CPU time of its processes, per-step seconds."""
 
     wall_s: float
+    cpu_s: float
     steps: dict[str, float] = field(default_factory=dict)
+
+
+def _adopt_orphans() -> bool:
+    """Make this process the reaper of its orphaned descendants (Linux): a report's worker
+    processes, forked from a fork server that outlives the report by a moment, then count in
+    this process's children's CPU time."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        return libc.prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
+def _children_cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _reap_all() -> None:
+    """Wait for every descendant left (adopted orphans), so that their CPU time counts."""
+    while True:
+        try:
+            os.waitpid(-1, 0)
+        except ChildProcessError:
+            return
 
 
 def _copy_reference(rev: str, dest: Path) -> str:
@@ -77,6 +108,7 @@ def _run(tree: Path, cache: Path, workdir: Path, extra: list[str]) -> Run:
         shutil.rmtree(out)
     env = {**os.environ, "PYTHONPATH": str(tree), "NUMBA_CACHE_DIR": str(cache),
            "MPLBACKEND": "Agg"}
+    cpu_before = _children_cpu_s()
     started = time.perf_counter()
     proc = subprocess.Popen([sys.executable, "-m", "hcctrl", "report", "--out", str(out),
                              *extra], cwd=workdir, env=env, stdout=subprocess.DEVNULL,
@@ -88,9 +120,10 @@ def _run(tree: Path, cache: Path, workdir: Path, extra: list[str]) -> Run:
         proc.wait()
         raise
     wall = time.perf_counter() - started
+    _reap_all()
     if proc.returncode != 0:
         raise SystemExit(f"report in {tree} failed ({proc.returncode}):\n{stderr}")
-    run = Run(wall)
+    run = Run(wall, _children_cpu_s() - cpu_before)
     for line in stderr.splitlines():
         m = STEP_LINE.match(line.strip())
         if m:
@@ -120,7 +153,10 @@ def _table(labels: tuple[str, str], cold: tuple[Run, Run], warm: tuple[Run, Run]
     lines += [rule, f"{'wall time':<{width}}  {cold[0].wall_s:>8.1f} s {cold[1].wall_s:>8.1f} s"
                     f"  {warm[0].wall_s:>8.1f} s {warm[1].wall_s:>8.1f} s  "
                     f"{warm[1].wall_s / warm[0].wall_s:5.2f}",
-              f"{'cold ratio':<{width}}  {cold[1].wall_s / cold[0].wall_s:>21.2f}"]
+              f"{'CPU time, all processes':<{width}}  {cold[0].cpu_s:>8.1f} s "
+              f"{cold[1].cpu_s:>8.1f} s  {warm[0].cpu_s:>8.1f} s {warm[1].cpu_s:>8.1f} s  "
+              f"{warm[1].cpu_s / warm[0].cpu_s:5.2f}",
+              f"{'cold ratio (wall)':<{width}}  {cold[1].wall_s / cold[0].wall_s:>21.2f}"]
     return "\n".join(lines)
 
 
@@ -134,6 +170,8 @@ def main() -> int:
     if args.warm < 1:
         parser.error("--warm must be >= 1")
     signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # cleans up
+    if not _adopt_orphans():
+        print("(CPU time: the worker processes are not counted on this platform)")
     extra = [] if args.workers is None else ["--workers", str(args.workers)]
     with tempfile.TemporaryDirectory(prefix="bench-report-") as tmp:
         tmp_path = Path(tmp)
@@ -150,8 +188,8 @@ def main() -> int:
                 run = _run(tree, caches[tree], tmp_path / "work",
                            extra if tree is new_tree else [])
                 runs[tree].append(run)
-                print(f"  {'cold' if i == 0 else 'warm'} {tree.name}: {run.wall_s:.1f} s",
-                      flush=True)
+                print(f"  {'cold' if i == 0 else 'warm'} {tree.name}: {run.wall_s:.1f} s wall, "
+                      f"{run.cpu_s:.1f} s CPU", flush=True)
         warm = {tree: min(r[1:], key=lambda run: run.wall_s) for tree, r in runs.items()}
         print(f"load average {os.getloadavg()[0]:.2f} at the end\n")
         print(_table((ref_label, new_label), (runs[ref_tree][0], runs[new_tree][0]),

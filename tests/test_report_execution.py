@@ -45,6 +45,13 @@ def nap(seconds: float) -> float:
     return seconds
 
 
+def spin(cpu_seconds: float) -> float:
+    started = time.process_time()
+    while time.process_time() - started < cpu_seconds:
+        pass
+    return cpu_seconds
+
+
 def _tasks() -> list[Task]:
     """A diamond and a chain over two steps: a -> (b, c) -> d, e alone."""
     return [Task("d", "sum", add, (1.0,), needs=("b", "c")),
@@ -134,14 +141,14 @@ class _Terminal(io.StringIO):
 def test_overlapping_steps_print_their_lines_as_they_end(pool):
     stream = io.StringIO()
     progress = Progress(3, stream=stream)
-    tasks = [Task("slow", "slow step", nap, (0.6,)),
-             Task("quick1", "quick step", nap, (0.05,)),
-             Task("quick2", "quick step", nap, (0.05,))]
+    tasks = [Task("slow", "slow step", spin, (0.6,)),
+             Task("quick1", "quick step", spin, (0.05,)),
+             Task("quick2", "quick step", spin, (0.05,))]
     execute(tasks, progress, pool)
     lines = stream.getvalue().splitlines()
     assert lines[0].startswith("[ 1/3] quick step ...") and lines[0].endswith(" s")
     assert lines[1].startswith("[ 2/3] slow step ...")
-    assert float(lines[1].split("...")[1].removesuffix(" s")) >= 0.6 - 0.05
+    assert float(lines[1].split("...")[1].removesuffix(" s")) >= 0.6 - 0.05  # its CPU time
     with progress.step("writing"):
         pass
     assert stream.getvalue().splitlines()[-1].startswith("[ 3/3] writing ... ")

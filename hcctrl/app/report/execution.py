@@ -17,7 +17,13 @@ holds one task at a time, so that
   runs when other work is ready: the first compiles the plant (numba, cached on disk), a second
   would compile it again beside it; the next ones load it from the cache;
 * on Ctrl-C or SIGTERM the workers are terminated at once and joined before the exception
-  propagates, so that nothing writes into the report's staging folder after it is removed.
+  propagates, so that nothing writes into the report's staging folder after it is removed;
+* the numerical libraries of a worker run on one thread (:data:`ONE_THREAD`): the workers are
+  the parallelism, and a BLAS pool per worker would compete with the other workers' cores
+  (the report's matrices are small).
+
+A task's time is its CPU time (of the process that ran it), so that a step's time is its
+compute cost whatever else the machine runs.
 
 A worker that dies (killed, out of memory) fails the report with an error naming its task,
 never a hang; an exception raised in a task reaches the caller as itself, its worker
@@ -53,6 +59,9 @@ def _rebuild_state_space(a, b, c, d, dt, name, inputs, outputs, states) -> ct.St
     return ct.ss(a, b, c, d, dt, name=name, inputs=inputs, outputs=outputs, states=states)
 
 
+ONE_THREAD = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
+                                     "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")}
+"""Environment of the workers where the user has not set these (read when a library loads)."""
 PRELOAD = ("hcctrl.app.report.assemble",)
 """What a report worker imports when it starts: the report's tasks and the numerical stack."""
 
@@ -218,13 +227,13 @@ def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
         if job is None:
             return
         key, function, args = job
-        started = time.perf_counter()
+        started = time.process_time()
         try:
             output = function(*args)
         except BaseException as exc:  # noqa: BLE001 - every failure goes back to the parent
-            conn.send((False, _portable(exc, f"task {key!r}"), time.perf_counter() - started))
+            conn.send((False, _portable(exc, f"task {key!r}"), time.process_time() - started))
             continue
-        seconds = time.perf_counter() - started
+        seconds = time.process_time() - started
         try:
             conn.send((True, output, seconds))
         except Exception as exc:  # noqa: BLE001 - an output that cannot be pickled
@@ -279,6 +288,10 @@ class WorkerPool:
         self._starter.start()
 
     def _start(self, workers: int, preload: tuple[str, ...]) -> None:
+        # set while the workers start, which copy the environment; this process has loaded its
+        # libraries already
+        unset = [name for name in ONE_THREAD if name not in os.environ]
+        os.environ.update({name: ONE_THREAD[name] for name in unset})
         try:
             context = _context(preload)
             for _ in range(workers):
@@ -290,6 +303,9 @@ class WorkerPool:
                 self.workers.append(_Worker(process, parent))
         except BaseException as exc:  # noqa: BLE001 - raised in this process's thread
             self._start_error = exc
+        finally:
+            for name in unset:
+                os.environ.pop(name, None)
 
     def started(self) -> list[_Worker]:
         """The workers, once all have started.
@@ -393,7 +409,7 @@ def execute(tasks: Sequence[Task], progress: Progress,
     else:
         while (task := schedule.next_task()) is not None:
             args = schedule.start(task)
-            started = time.perf_counter()
+            started = time.process_time()
             output = task.function(*args)
-            schedule.finish(task, output, time.perf_counter() - started)
+            schedule.finish(task, output, time.process_time() - started)
     return {t.key: schedule.outputs[t.key] for t in tasks}
