@@ -22,15 +22,18 @@ def new_figure(width: float = 8.0, height: float = 4.2) -> tuple[MplFigure, Any]
 
 
 def save_png(fig: MplFigure, path: Path, dpi: int = FIGURE_DPI) -> None:
-    """Write ``fig`` as a PNG at ``dpi``, the pixels ``fig.savefig(path, dpi=dpi)`` writes.
+    """Write ``fig`` as an RGB PNG at ``dpi``, the pixels ``fig.savefig(path, dpi=dpi)`` writes.
 
     Drawn once: ``savefig`` draws a figure with a layout engine twice (a pass of its own for
-    the layout), which is a quarter of the time of the report's figures.
+    the layout), which is a quarter of the time of the report's figures. Without the alpha
+    channel (the figures are opaque): a tenth smaller, and the PDF embeds each image without
+    a soft mask of its own.
     """
     fig.set_dpi(dpi)
     canvas = FigureCanvasAgg(fig)
     canvas.draw()
-    Image.fromarray(np.asarray(canvas.buffer_rgba())).save(path, format="png", dpi=(dpi, dpi))
+    rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+    Image.fromarray(rgb).save(path, format="png", dpi=(dpi, dpi))
 
 
 class FigureFolder:
