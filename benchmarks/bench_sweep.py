@@ -49,7 +49,7 @@ def main() -> int:
     parser.add_argument("--cells", type=int, default=200, help="cells to run (default 200)")
     args = parser.parse_args()
 
-    from hcctrl.app.sweep.cell import warm_up
+    from hcctrl.app.runs import warm_up
     from hcctrl.app.sweep.grid import sweep_grid
     from hcctrl.config import load_config
 

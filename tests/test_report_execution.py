@@ -104,8 +104,10 @@ def test_a_worker_that_dies_fails_the_report_naming_its_task():
 def test_invalid_graphs_are_refused():
     with pytest.raises(ValueError, match="duplicate"):
         execute([Task("a", "s", pid), Task("a", "s", pid)], _quiet())
-    with pytest.raises(ValueError, match="needs 'x'"):
+    with pytest.raises(ValueError, match="waits for 'x'"):
         execute([Task("a", "s", pid, needs=("x",))], _quiet())
+    with pytest.raises(ValueError, match="waits for 'y'"):
+        execute([Task("a", "s", pid, after=("y",))], _quiet())
     with pytest.raises(ValueError, match="cycle"):
         execute([Task("a", "s", add, needs=("b",)), Task("b", "s", add, needs=("a",))],
                 _quiet())
@@ -120,17 +122,20 @@ def test_the_task_heading_the_longest_chain_starts_first():
     assert _Schedule(tasks, _quiet(), parallel=False).next_task().key == "short"  # as given
 
 
-def test_while_the_plant_compiles_the_other_workers_take_linear_work():
-    tasks = [Task("linear", "s", pid, cost=1.0),
-             Task("run1", "r", pid, plant=True, cost=2.0),
-             Task("run2", "r", pid, plant=True, cost=3.0)]
+def test_a_task_after_another_waits_for_it_without_taking_its_output():
+    """The report's plant runs wait for the task that compiles the plant, while the linear work
+    goes on."""
+    tasks = [Task("compile", "s", pid, cost=0.5),
+             Task("linear", "s", pid, cost=1.0),
+             Task("run", "r", double, (3.0,), after=("compile",), cost=2.0)]
     schedule = _Schedule(tasks, _quiet(), parallel=True)
     first = schedule.next_task()
+    assert first.key == "compile"  # heads the longest chain: 0.5 + 2
     schedule.start(first)
-    assert first.key == "run2"
-    assert schedule.next_task().key == "linear"  # not run1: it would compile the plant again
-    schedule.finish(first, None, 1.0)
-    assert schedule.next_task().key == "run1"  # compiled and cached: by rank again
+    assert schedule.next_task().key == "linear"  # the run waits
+    schedule.finish(first, 123, 0.1)
+    assert schedule.next_task().key == "run"
+    assert execute(tasks, _quiet())["run"] == 6.0  # the output of "compile" is not passed
 
 
 class _Terminal(io.StringIO):

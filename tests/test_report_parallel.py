@@ -18,8 +18,8 @@ from hcctrl.jsonout import json_value
 
 # tasks of every kind that reach summary.json: the linear design, a verification run with its
 # figures, a sensing cell that takes that run, a thesis run on a schedule of its own, the robust
-# design and one of its worst-case runs
-SUBSET = ("design", "run:regular", "sensing:0", "exact_schedule",
+# design and one of its worst-case runs (and the plant's compilation, which the runs wait for)
+SUBSET = ("plant", "design", "run:regular", "sensing:0", "exact_schedule",
           "run:thesis_exact_tension_10m", "robust", "robust_run:nominal")
 
 

@@ -12,7 +12,7 @@ from typing import Any
 
 import analysis
 import sim
-from hcctrl.config import Config
+from hcctrl.config import Config, load_config
 from hcctrl.controller import ControllerGains
 from sim.metrics import Metrics, compute_metrics
 
@@ -73,3 +73,12 @@ def set_arguments(overrides: dict[str, Any]) -> list[str]:
     """
     return [f"{k}={json.dumps(v)}" for k, v in overrides.items()]
 
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) the plant in this process with one short run.
+
+    The embedded baseline is used, whatever the config at hand: the compiled code depends only
+    on the argument types, which every config shares, and the baseline is always valid.
+    """
+    verification_run(load_config().replace(**{"sim.duration_s": 2.0, "sim.transient_s": 1.0,
+                                              "sim.ramp_s": 0.5}))

@@ -72,6 +72,7 @@ from hcctrl.app.report.sensing import SensingStudy, sensing_cell, sensing_cells,
 from hcctrl.app.report.sweep_section import sweep_section
 from hcctrl.app.report.verdicts import comparisons, design_verdict, thesis_checks
 from hcctrl.app.report.weather_section import weather_section
+from hcctrl.app.runs import warm_up
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.window import HindcastAnalysis
 from hcctrl.config import Config, load_config
@@ -81,11 +82,12 @@ from hcctrl.sea_report import SeaReport, sea_report
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
 
 TIP_EXCERPT_S = 120.0  # the crane-tip heave figure shows the first this many seconds [s]
-DESIGN, SCHEDULE, PREDICTIONS, EXACT_SCHEDULE = ("design", "schedule", "predictions",
-                                                 "exact_schedule")
+PLANT, DESIGN, SCHEDULE, PREDICTIONS, EXACT_SCHEDULE = ("plant", "design", "schedule",
+                                                        "predictions", "exact_schedule")
 SEA, LINEARIZATION, ROBUST, DRIFT, SPOOL = "sea", "linearization", "robust", "drift", "spool"
 SWEEP, WEATHER = "sweep", "weather"
 # Steps (progress lines) of the tasks; a verification run is a step of its own
+STEP_PLANT = "nonlinear plant compiled (first run) or loaded from the cache"
 STEP_DESIGN = "linear design"
 STEP_SEA = "sea state and crane-tip motion"
 STEP_FIGURES = "frequency-domain figures"
@@ -205,6 +207,7 @@ def report_tasks(config: Config, figs: FigureFolder,
         The sweep's weather windows at a hindcast's site: the weather-window section.
     """
     tasks = [
+        Task(PLANT, STEP_PLANT, warm_up, cost=COST_BARE_RUN),
         Task(DESIGN, STEP_DESIGN, linear_design, (config,), cost=COST_LINEAR),
         Task(SCHEDULE, STEP_DESIGN, configured_schedule, (config,), cost=COST_SCHEDULE),
         Task(PREDICTIONS, STEP_DESIGN, configured_run_predictions, (config,), (DESIGN,),
@@ -215,7 +218,7 @@ def report_tasks(config: Config, figs: FigureFolder,
         Task("figure:tension_schedule", STEP_FIGURES, schedule_figure, (figs,), (SCHEDULE,),
              cost=COST_FIGURE),
         Task(LINEARIZATION, STEP_LINEARIZATION, linearization_study, (config, figs),
-             plant=True, cost=COST_LINEAR),
+             after=(PLANT,), cost=COST_LINEAR),
     ]
     # the verification runs; which of them a sensing cell can take instead of a run of its own
     runs_of: dict[Config, str] = {}
@@ -224,43 +227,43 @@ def report_tasks(config: Config, figs: FigureFolder,
         step = f"nonlinear run: {spec.title}"
         if spec.key == "irregular_tension" and takes_recommended_gains(config):
             tasks.append(Task(key, step, recommended_tension_run, (config, figs), (DESIGN,),
-                              plant=True))
+                              after=(PLANT,)))
             continue
-        tasks.append(Task(key, step, run_spec, (spec, config, figs), plant=True))
+        tasks.append(Task(key, step, run_spec, (spec, config, figs), after=(PLANT,)))
         runs_of.setdefault(config.replace(**spec.overrides), key)
     if _is_baseline(config):
-        tasks += [Task(f"run:{spec.key}", STEP_THESIS, run_spec, (spec, config), plant=True,
+        tasks += [Task(f"run:{spec.key}", STEP_THESIS, run_spec, (spec, config), after=(PLANT,),
                        cost=COST_BARE_RUN) for spec in thesis_specs()]
         tasks += [Task(f"run:thesis_irregular_tension_{int(length)}m", STEP_THESIS,
-                       scheduled_tension_run, (config, length), (SCHEDULE,), plant=True,
+                       scheduled_tension_run, (config, length), (SCHEDULE,), after=(PLANT,),
                        cost=COST_BARE_RUN) for length in THESIS_SCHEDULED_LENGTHS_M]
         tasks.append(Task(EXACT_SCHEDULE, STEP_THESIS, thesis_exact_schedule, (config,),
                           cost=COST_SCHEDULE / 3))
         tasks += [Task(f"run:thesis_exact_tension_{int(length)}m", STEP_THESIS,
-                       exact_tension_run, (config, length), (EXACT_SCHEDULE,), plant=True,
+                       exact_tension_run, (config, length), (EXACT_SCHEDULE,), after=(PLANT,),
                        cost=COST_BARE_RUN) for length in THESIS_TENSION_LENGTHS_M]
     lowering = [f"lowering:{mode}" for mode in LOWERING_MODES]
-    tasks += [Task(key, STEP_LOWERING, lowering_run, (config, mode), (SCHEDULE,), plant=True,
+    tasks += [Task(key, STEP_LOWERING, lowering_run, (config, mode), (SCHEDULE,), after=(PLANT,),
                    cost=COST_LOWERING) for key, mode in zip(lowering, LOWERING_MODES)]
     tasks += [Task(f"figure:{name}", STEP_LOWERING, lowering_figure, (figs, name),
                    tuple(lowering), cost=2 * COST_FIGURE) for name in LOWERING_FIGURES]
-    tasks.append(Task(DRIFT, STEP_DRIFT, drift_study, (config, figs), plant=True,
+    tasks.append(Task(DRIFT, STEP_DRIFT, drift_study, (config, figs), after=(PLANT,),
                       cost=COST_LINEAR + COST_BARE_RUN))
     tasks.append(Task(ROBUST, STEP_ROBUST, robust_design, (config,), cost=COST_ROBUST))
     tasks += [Task(f"robust_run:{name}", STEP_ROBUST, worst_case_run, (config, name), (ROBUST,),
-                   plant=True, cost=COST_BARE_RUN) for name in ROBUST_DESIGNS]
+                   after=(PLANT,), cost=COST_BARE_RUN) for name in ROBUST_DESIGNS]
     tasks.append(Task("figure:robust_margins", STEP_ROBUST, robust_figure, (figs,), (ROBUST,),
                       cost=COST_FIGURE))
     for i, cell in enumerate(sensing_cells(config)):
         same = runs_of.get(cell.config)
         tasks.append(Task(f"sensing:{i}", STEP_SENSING, sensing_cell, (cell.config,),
-                          () if same is None else (same,), plant=same is None,
+                          () if same is None else (same,), after=(PLANT,) if same is None else (),
                           cost=COST_BARE_RUN if same is None else 0.1))
     tasks.append(Task(SPOOL, STEP_SENSING, spool_loop, (config, figs), cost=COST_FIGURE))
     if sweep is not None:  # with a run of its own (the passive system alone)
         tasks.append(Task(SWEEP, STEP_SWEEP, operability_section, (sweep[1], sweep[0], figs,
                                                                    config),
-                          ("run:irregular_p", "run:irregular_tension"), plant=True,
+                          ("run:irregular_p", "run:irregular_tension"), after=(PLANT,),
                           cost=4 * COST_FIGURE + COST_BARE_RUN))
     if weather is not None:
         tasks.append(Task(WEATHER, STEP_WEATHER, weather_section, (weather, figs.save),

@@ -13,9 +13,10 @@ holds one task at a time, so that
   longest remaining chain of work (its :attr:`Task.cost` plus the longest chain waiting on it),
   so that the long chains (the lowering, the robust design) start first and the cores stay
   busy to the end;
-* while no task that runs the nonlinear plant (:attr:`Task.plant`) has finished, at most one
-  runs when other work is ready: the first compiles the plant (numba, cached on disk), a second
-  would compile it again beside it; the next ones load it from the cache;
+* a task may wait for others without taking their outputs (:attr:`Task.after`): the report's
+  plant runs wait for one task that compiles the plant (numba, cached on disk) while the other
+  workers take the linear work; they then load it from the cache instead of compiling it again
+  each beside the others;
 * on Ctrl-C or SIGTERM the workers are terminated at once and joined before the exception
   propagates, so that nothing writes into the report's staging folder after it is removed;
 * the numerical libraries of a worker run on one thread (:data:`ONE_THREAD`): the workers are
@@ -87,8 +88,8 @@ class Task:
         Picklable arguments.
     needs : tuple of str
         Keys of the tasks whose outputs follow ``args``.
-    plant : bool
-        Runs the nonlinear plant (compiled on first use in a process).
+    after : tuple of str
+        Keys of tasks that must have finished first, their outputs not taken.
     cost : float
         Relative compute time, for the order of the work only (a 600 s plant run with its
         figures is about 1).
@@ -99,8 +100,13 @@ class Task:
     function: Callable[..., Any]
     args: tuple[Any, ...] = ()
     needs: tuple[str, ...] = ()
-    plant: bool = False
+    after: tuple[str, ...] = ()
     cost: float = 1.0
+
+    @property
+    def waits_for(self) -> tuple[str, ...]:
+        """Every task that must finish first."""
+        return (*self.needs, *self.after)
 
 
 def _ranks(tasks: Sequence[Task]) -> dict[str, float]:
@@ -111,9 +117,9 @@ def _ranks(tasks: Sequence[Task]) -> dict[str, float]:
             sorted({t.key for t in tasks if sum(u.key == t.key for u in tasks) > 1})))
     dependents: dict[str, list[str]] = {t.key: [] for t in tasks}
     for t in tasks:
-        for k in t.needs:
+        for k in t.waits_for:
             if k not in by_key:
-                raise ValueError(f"task {t.key!r} needs {k!r}, which is no task")
+                raise ValueError(f"task {t.key!r} waits for {k!r}, which is no task")
             dependents[k].append(t.key)
     ranks: dict[str, float] = {}
     visiting: set[str] = set()
@@ -143,7 +149,6 @@ class _Schedule:
         self.outputs: dict[str, Any] = {}
         self.pending = {t.key: t for t in tasks}
         self.running: dict[str, Task] = {}
-        self.plant_ready = False
         self.step_tasks: dict[str, int] = {}
         for t in tasks:
             self.step_tasks[t.step] = self.step_tasks.get(t.step, 0) + 1
@@ -151,14 +156,8 @@ class _Schedule:
 
     def next_task(self) -> Task | None:
         """The ready task to start now, or None."""
-        ready = sorted((t for t in self.pending.values()
-                        if all(k in self.outputs for k in t.needs)),
-                       key=lambda t: self.priority[t.key])
-        if not ready:
-            return None
-        if not self.plant_ready and any(t.plant for t in self.running.values()):
-            return next((t for t in ready if not t.plant), ready[0])
-        return ready[0]
+        ready = [t for t in self.pending.values() if all(k in self.outputs for k in t.waits_for)]
+        return min(ready, key=lambda t: self.priority[t.key], default=None)
 
     def start(self, task: Task) -> tuple[Any, ...]:
         """Mark ``task`` running; its call arguments."""
@@ -170,7 +169,6 @@ class _Schedule:
     def finish(self, task: Task, output: Any, seconds: float) -> None:
         del self.running[task.key]
         self.outputs[task.key] = output
-        self.plant_ready = self.plant_ready or task.plant
         self.step_seconds[task.step] += seconds
         self.step_tasks[task.step] -= 1
         if self.step_tasks[task.step] == 0:

@@ -12,7 +12,7 @@ from typing import Any
 from hcctrl.app.runs import set_arguments, verification_run
 from hcctrl.app.sweep.criteria import CRITERIA, SIGNIFICANT_FACTOR, CriteriaInputs, evaluate_criteria
 from hcctrl.app.sweep.grid import Cell, SweepGrid, cell_config, cell_overrides
-from hcctrl.config import Config, load_config
+from hcctrl.config import Config
 from hcctrl.dynamic_amplification import dynamic_amplification_factor
 from hcctrl.jsonout import json_value
 
@@ -73,13 +73,3 @@ def run_cell(config: Config, grid: SweepGrid, cell: Cell) -> dict[str, Any]:
     record["set"] = set_arguments(overrides)
     record["cell_wall_time_s"] = time.perf_counter() - started
     return json_value(record)
-
-
-def warm_up() -> None:
-    """Compile (or load from numba's cache) the plant in this process with one short run.
-
-    The embedded baseline is used, whatever the sweep's config: the compiled code depends only
-    on the argument types, which every config shares, and the baseline is always valid.
-    """
-    verification_run(load_config().replace(**{"sim.duration_s": 2.0, "sim.transient_s": 1.0,
-                                              "sim.ramp_s": 0.5}))

@@ -16,7 +16,8 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, as_
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator, Sequence
 
-from hcctrl.app.sweep.cell import run_cell, warm_up
+from hcctrl.app.runs import warm_up
+from hcctrl.app.sweep.cell import run_cell
 from hcctrl.app.sweep.grid import Cell, SweepGrid
 from hcctrl.config import Config
 from hcctrl.errors import ConfigError
