@@ -39,3 +39,36 @@ def test_plot_commands_write_png(tmp_path, capsys, name):
     assert main([name, "--out", str(out)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert str(out) in capsys.readouterr().out
+
+
+def _text_value(text: str, label: str) -> float:
+    """The number of the text row ``label`` (``hcctrl design``'s table)."""
+    line = next(line for line in text.splitlines() if line.strip().startswith(label))
+    return float(line[len(line) - len(line.lstrip()) + 44:].split()[0])
+
+
+def test_design_text_shows_the_numbers_of_its_json(capsys):
+    """The text table and --json come from the same typed design: the rows equal the JSON
+    values to the 5 digits printed, the T_f and T_a shown are the recommended ones."""
+    assert main(["design", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert main(["design"]) == 0
+    text = capsys.readouterr().out
+    for label, key in (("piston area A_p", "piston_area_m2"), ("K_p at 6 dB", "K_p_6dB"),
+                       ("gain margin", "gain_margin_dB"),
+                       ("K_I recommended", "tension_integral_gain_recommended"),
+                       ("T_f recommended", "force_reference_time_s_recommended"),
+                       ("T_a recommended", "integral_leak_time_s_recommended"),
+                       ("resonance length, modal", "resonance_length_modal_m")):
+        assert _text_value(text, label) == pytest.approx(data[key], rel=1e-4), label
+    assert "INFEASIBLE" not in text
+
+
+def test_design_text_names_the_binding_constraint_of_an_infeasible_tension_design(capsys):
+    """A 5 % load-mass error under the 0.1 m load-drift bound (issue 14): no admissible
+    tension design; the text says which constraint binds and the best design without it."""
+    assert main(["design", "--set", 'controller.static_force_estimate="load-mass"']) == 0
+    text = capsys.readouterr().out
+    assert "INFEASIBLE" in text and "binding: load drift" in text
+    assert "best without it: K_I =" in text
+    assert _text_value(text, "K_I recommended") == 0.0
