@@ -37,7 +37,7 @@ from hcctrl.app.linearization_check import (
     linearization_figure,
 )
 from hcctrl.app.lowering import lowering_run
-from hcctrl.app.report.document import Figure, Section
+from hcctrl.app.report.document import Figure
 from hcctrl.app.report.drift import drift_study
 from hcctrl.app.report.execution import Task, WorkerPool, execute
 from hcctrl.app.report.figures import FigureFolder, new_figure
@@ -69,9 +69,9 @@ from hcctrl.app.report.robustness import (
     worst_case_run,
 )
 from hcctrl.app.report.sensing import SensingStudy, sensing_cell, sensing_cells, spool_loop
-from hcctrl.app.report.sweep_section import sweep_section
+from hcctrl.app.report.sweep_section import OperabilityStudy, operability_study
 from hcctrl.app.report.verdicts import comparisons, design_verdict, thesis_checks
-from hcctrl.app.report.weather_section import weather_section
+from hcctrl.app.report.weather_section import weather_study
 from hcctrl.app.runs import warm_up
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.window import HindcastAnalysis
@@ -168,13 +168,12 @@ def schedule_figure(figs: FigureFolder, schedule: TensionSchedule) -> Figure:
                      "length")
 
 
-def operability_section(result: SweepResult, folder: str, figs: FigureFolder, config: Config,
-                        irregular_p: RunRecord, irregular_tension: RunRecord
-                        ) -> tuple[Section, dict[str, Any]]:
-    """:func:`~hcctrl.app.report.sweep_section.sweep_section` on the report's two irregular-sea
-    runs."""
-    return sweep_section(result, folder, figs.save, config,
-                         {"irregular_p": irregular_p, "irregular_tension": irregular_tension})
+def sweep_study(result: SweepResult, folder: str, figs: FigureFolder, config: Config,
+                irregular_p: RunRecord, irregular_tension: RunRecord) -> OperabilityStudy:
+    """:func:`~hcctrl.app.report.sweep_section.operability_study` on the report's two
+    irregular-sea runs."""
+    return operability_study(result, folder, figs.save, config,
+                             {"irregular_p": irregular_p, "irregular_tension": irregular_tension})
 
 
 def linearization_study(config: Config, figs: FigureFolder
@@ -261,12 +260,11 @@ def report_tasks(config: Config, figs: FigureFolder,
                           cost=COST_BARE_RUN if same is None else 0.1))
     tasks.append(Task(SPOOL, STEP_SENSING, spool_loop, (config, figs), cost=COST_FIGURE))
     if sweep is not None:  # with a run of its own (the passive system alone)
-        tasks.append(Task(SWEEP, STEP_SWEEP, operability_section, (sweep[1], sweep[0], figs,
-                                                                   config),
+        tasks.append(Task(SWEEP, STEP_SWEEP, sweep_study, (sweep[1], sweep[0], figs, config),
                           ("run:irregular_p", "run:irregular_tension"), after=(PLANT,),
                           cost=4 * COST_FIGURE + COST_BARE_RUN))
     if weather is not None:
-        tasks.append(Task(WEATHER, STEP_WEATHER, weather_section, (weather, figs.save),
+        tasks.append(Task(WEATHER, STEP_WEATHER, weather_study, (weather, figs.save),
                           cost=COST_FIGURE))
     return tasks
 

@@ -4,19 +4,21 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Mapping
 
 from analysis.design import DesignReport
 from analysis.tension_feedback import TensionSchedule
 from hcctrl.app.linearization_check import LinearizationCheck
-from hcctrl.app.report.document import Figure, Section
+from hcctrl.app.report.document import Figure
 from hcctrl.app.report.drift import DriftStudy
 from hcctrl.app.report.lowering import LoweringStudy
 from hcctrl.app.report.plan import RunRecord, RunSpec
 from hcctrl.app.report.predictions import RunPrediction
 from hcctrl.app.report.robustness import RobustnessStudy
 from hcctrl.app.report.sensing import SensingStudy
+from hcctrl.app.report.sweep_section import OperabilityStudy
 from hcctrl.app.report.verdicts import Comparison, DesignVerdict, ThesisCheck
+from hcctrl.app.report.weather_section import WeatherStudy
 from hcctrl.config import Config
 from hcctrl.sea_report import SeaReport
 
@@ -58,11 +60,10 @@ class ReportResults:
         The robustness section (:mod:`~hcctrl.app.report.robustness`).
     sensing : SensingStudy
         The sensing and valve section (:mod:`~hcctrl.app.report.sensing`).
-    sweep : (Section, dict), optional
-        With ``--sweep``: the operability section and its ``summary.json`` entry
-        (:mod:`~hcctrl.app.report.sweep_section`).
-    weather : (Section, dict), optional
-        With ``--hindcast``: the weather-window section and its ``summary.json`` entry
+    sweep : OperabilityStudy, optional
+        With ``--sweep``: the operability section (:mod:`~hcctrl.app.report.sweep_section`).
+    weather : WeatherStudy, optional
+        With ``--hindcast``: the weather-window section
         (:mod:`~hcctrl.app.report.weather_section`).
     """
 
@@ -84,5 +85,5 @@ class ReportResults:
     drift: DriftStudy
     robustness: RobustnessStudy
     sensing: SensingStudy
-    sweep: tuple[Section, dict[str, Any]] | None = None
-    weather: tuple[Section, dict[str, Any]] | None = None
+    sweep: OperabilityStudy | None = None
+    weather: WeatherStudy | None = None

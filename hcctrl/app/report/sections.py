@@ -20,11 +20,13 @@ from hcctrl.app.report.plan import CONFIGURED_RUNS, RunRecord
 from hcctrl.app.report.results import ReportResults
 from hcctrl.app.report.robustness import robustness_section
 from hcctrl.app.report.sensing import sensing_section
+from hcctrl.app.report.sweep_section import operability_section
 from hcctrl.app.report.verdicts import (
     ATTENUATION_TOLERANCE,
     BINDING_FRACTION,
     STROKE_TOLERANCE,
 )
+from hcctrl.app.report.weather_section import weather_section
 from hcctrl.config import Config, schema
 
 SHORT_RUN_NAMES = {"regular": "regular waves", "irregular_p": "irregular, P only",
@@ -319,7 +321,10 @@ def document(r: ReportResults) -> Document:
         sections.append(_thesis_section(r))
     sections += [lowering_section(r.lowering), drift_section(r.drift),
                  robustness_section(r.robustness), sensing_section(r.sensing)]
-    sections += [extra[0] for extra in (r.sweep, r.weather) if extra is not None]
+    if r.sweep is not None:
+        sections.append(operability_section(r.sweep))
+    if r.weather is not None:
+        sections.append(weather_section(r.weather))
     return Document(title="hcctrl design report",
                     subtitle=f"Heave compensator, {r.config.load.mass_kg / 1e3:g} t on "
                              f"{r.config.cable.length_m:g} m — config {r.config.source}",

@@ -36,8 +36,8 @@ def summary_json(results: ReportResults, doc: Document) -> dict[str, Any]:
         "tension_drift": r.drift.to_json_dict(),
         "robustness": r.robustness.to_json_dict(),
         "sensing_and_valve": r.sensing.to_json_dict(),
-        "sweep": None if r.sweep is None else r.sweep[1],
-        "weather_window": None if r.weather is None else r.weather[1],
+        "sweep": None if r.sweep is None else r.sweep.to_json_dict(),
+        "weather_window": None if r.weather is None else r.weather.to_json_dict(),
         "verdict": r.verdict.to_json_dict(),
         "figures": [f.path.name for f in doc.figures()],
     }

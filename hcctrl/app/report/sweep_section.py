@@ -5,10 +5,14 @@ compensator against the code's in-air DAF.
 The DAF table uses the report's own irregular-sea runs (P control only, and with tension
 feedback) and one more run of the same sea with the passive system alone (the active cylinder
 off), made here: the uncompensated load beside the compensated one.
+
+The report's task :func:`operability_study` computes the :class:`OperabilityStudy`;
+:func:`operability_section` writes the section from it.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, Callable, Mapping
 
 from matplotlib.figure import Figure as MplFigure
@@ -32,6 +36,7 @@ from hcctrl.dynamic_amplification import (
 Save = Callable[[str, Callable[[], MplFigure], str], Figure]
 PASSIVE_ONLY = RunSpec("irregular_passive_only", "Irregular sea, passive system alone",
                        {"active.enabled": False, "balance_valve.enabled": False})
+FIGURES = ("operability_map", "limiting_hs", "dynamic_amplification")
 DAF_RUNS = (("irregular_p", "active, P control only"),
             ("irregular_tension", "active, with cable-tension feedback"))
 
@@ -41,23 +46,83 @@ def _daf(record: RunRecord) -> float | None:
     return dynamic_amplification_factor(m.cable_force_max_N, m.cable_force_static_N)
 
 
-def _daf_rows(config: Config, records: Mapping[str, RunRecord]) -> list[tuple[str, str, float | None]]:
-    """(case, set arguments, DAF) of the configured sea: passive alone, P only, tension."""
-    rows = []
+@dataclass(frozen=True)
+class DafCase:
+    """The dynamic amplification of one run of the configured sea.
+
+    Attributes
+    ----------
+    case : str
+        What runs (passive alone, P only, tension feedback).
+    set_args : str
+        The ``--set`` arguments that reproduce it.
+    daf : float or None
+        F_max / F_static (None when the run has no static force).
+    """
+
+    case: str
+    set_args: str
+    daf: float | None
+
+
+@dataclass(frozen=True, eq=False)
+class OperabilityStudy:
+    """The operability section's content: a sweep's results, the DAF of the configured sea,
+    the figures.
+
+    Attributes
+    ----------
+    folder : str
+        The sweep folder, as named on the command line.
+    result : SweepResult
+    config : Config
+        The report's config.
+    reference_daf : float
+        The code's in-air DAF of the load (:data:`REFERENCE`).
+    daf_cases : tuple of DafCase
+        Passive alone (with a passive system), P only, tension feedback.
+    figures : mapping
+        :data:`FIGURES` -> the saved figure.
+    """
+
+    folder: str
+    result: SweepResult
+    config: Config
+    reference_daf: float
+    daf_cases: tuple[DafCase, ...]
+    figures: Mapping[str, Figure]
+
+    def to_json_dict(self) -> dict[str, Any]:
+        """``summary.json`` ``sweep``: the folder, its allowable and limiting H_s (as in its
+        ``sweep.json``) and the DAF table."""
+        swept = self.result.to_json_dict()
+        return {"folder": self.folder, "gains": self.result.grid.gains,
+                "cells_finished": len(self.result.cells), "cells_failed": self.result.failed,
+                **{key: swept.get(key) for key in ("allowable_hs", "limiting_hs",
+                                                    "operability")},
+                "dynamic_amplification": {
+                    "reference_daf": self.reference_daf, "reference": REFERENCE,
+                    "configured_sea": [{"case": c.case, "set": c.set_args, "daf": c.daf}
+                                       for c in self.daf_cases]}}
+
+
+def _daf_cases(config: Config, records: Mapping[str, RunRecord]) -> tuple[DafCase, ...]:
+    """The configured sea: passive alone (a run of its own), P only, tension feedback."""
+    cases = []
     if config.passive.enabled:
         base = records["irregular_p"].config.replace(**PASSIVE_ONLY.overrides)
         passive = run_spec(PASSIVE_ONLY, base)
-        rows.append(("passive system alone (no active compensation)",
-                     " ".join([*records["irregular_p"].spec.set_args(), *PASSIVE_ONLY.set_args()]),
-                     _daf(passive)))
+        cases.append(DafCase("passive system alone (no active compensation)",
+                             " ".join([*records["irregular_p"].spec.set_args(),
+                                       *PASSIVE_ONLY.set_args()]), _daf(passive)))
     for key, name in DAF_RUNS:
-        rows.append((name, " ".join(records[key].spec.set_args()), _daf(records[key])))
-    return rows
+        cases.append(DafCase(name, " ".join(records[key].spec.set_args()), _daf(records[key])))
+    return tuple(cases)
 
 
-def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
-                  records: Mapping[str, RunRecord]) -> tuple[Section, dict[str, Any]]:
-    """The section and its ``summary.json`` entry.
+def operability_study(result: SweepResult, folder: str, save: Save, config: Config,
+                      records: Mapping[str, RunRecord]) -> OperabilityStudy:
+    """The sweep's figures and the DAF of the configured sea (one run of its own).
 
     Parameters
     ----------
@@ -72,13 +137,8 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
     records : mapping
         The report's runs by key (``irregular_p`` and ``irregular_tension`` are used).
     """
-    g = result.grid
-    limits = result.limits
+    g, limits = result.grid, result.limits
     reference = offshore_in_air_daf(config.load.mass_kg)
-    gains = ("the configured controller" if g.gains == "configured" else
-             "the cable-tension feedback the design recommends at each length (" + ", ".join(
-                 f"{t.length_m:g} m: K_I = {t.integral_gain:.3g}, K_P = {t.proportional_gain:.3g}"
-                 for t in g.tension_gains) + ")")
 
     def draw_limiting() -> MplFigure:
         fig, ax = new_figure(8.5, 4.5)
@@ -90,14 +150,39 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
         plot_dynamic_amplification(g, result.points, reference, "0027/ND offshore in air", ax=ax)
         return fig
 
-    daf_rows = _daf_rows(config, records)
+    figures = {
+        "operability_map": save(
+            "operability_map", lambda: plot_operability_map(g, result.points, limits),
+            "Operability map: one panel per cable length; operable points shaded by their "
+            "highest utilisation, the others coloured by the criterion that failed; the "
+            "limiting H_s of the length (solid) and of the operation (dashed)"),
+        "limiting_hs": save("limiting_hs", draw_limiting, "Limiting H_s against T_p per cable "
+                            "length and for the operation; markers coloured by the binding "
+                            "criterion"),
+        "dynamic_amplification": save(
+            "dynamic_amplification", draw_daf,
+            "Dynamic amplification F_max / F_static of the sweep's cells against H_s, with "
+            "the 0027/ND offshore in-air DAF of the load as a reference line")}
+    return OperabilityStudy(folder=folder, result=result, config=config,
+                            reference_daf=reference, daf_cases=_daf_cases(config, records),
+                            figures=figures)
+
+
+def operability_section(study: OperabilityStudy) -> Section:
+    """The section "Operability"."""
+    result, config, f = study.result, study.config, study.figures
+    g, limits = result.grid, result.limits
+    gains = ("the configured controller" if g.gains == "configured" else
+             "the cable-tension feedback the design recommends at each length (" + ", ".join(
+                 f"{t.length_m:g} m: K_I = {t.integral_gain:.3g}, K_P = {t.proportional_gain:.3g}"
+                 for t in g.tension_gains) + ")")
     rows = [[f"{length:g}", *[f"{h:g}" if h is not None else "–" for h in hs]]
             for length, hs in result.allowable.items()]
     limit_rows = [[f"{L:g}" if L != "operation" else "operation",
                    *[f"{h:.2f} ({c})" for h, c in zip(curve.hs_m, curve.criterion)]]
                   for L, curve in [*limits.per_length.items(), ("operation", limits.curve)]]
     blocks: list = [
-        Paragraph(f"Sweep {folder}: {len(result.cells)} of {len(g.cells())} runs finished "
+        Paragraph(f"Sweep {study.folder}: {len(result.cells)} of {len(g.cells())} runs finished "
                   f"({len(g.hs_m)} H_s × {len(g.tp_s)} T_p × {len(g.length_m)} cable lengths × "
                   f"{len(g.seeds)} seeds, {g.spectrum} spectrum), {result.failed} failed, with "
                   f"{gains}. A grid point is operable when every seed passes every [criteria] "
@@ -108,10 +193,7 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
                   "that is not operable by the criterion that failed."),
         Table(["L [m] \\ T_p [s]", *[f"{tp:g}" for tp in g.tp_s]], rows,
               "Allowable H_s [m] (– = not even the lowest H_s of the grid)"),
-        save("operability_map", lambda: plot_operability_map(g, result.points, limits),
-             "Operability map: one panel per cable length; operable points shaded by their "
-             "highest utilisation, the others coloured by the criterion that failed; the "
-             "limiting H_s of the length (solid) and of the operation (dashed)"),
+        f["operability_map"],
         Table(["L [m] \\ T_p [s]", *[f"{tp:g}" for tp in g.tp_s]], limit_rows,
               "Limiting H_s [m] (binding criterion): each criterion's utilisation "
               "interpolated linearly in H_s to 1 between the last operable and the first "
@@ -120,28 +202,19 @@ def sweep_section(result: SweepResult, folder: str, save: Save, config: Config,
               + ", ".join(f"{L:g}" for L in limits.lengths_m) + " m"
               + (" (in the lowering's range)" if limits.within_lowering else
                  " (none lies in the lowering's range: all are used)")),
-        save("limiting_hs", draw_limiting, "Limiting H_s against T_p per cable length and for "
-             "the operation; markers coloured by the binding criterion"),
+        f["limiting_hs"],
         Table(["case (configured sea)", "DAF = F_max / F_static", "reproduce with --set"],
-              [[case, f"{d:.3f}" if d is not None else "–", sets] for case, sets, d in daf_rows]
-              + [[f"{REFERENCE}, W = {config.load.mass_kg / 1e3:g} t", f"{reference:.2f}", "–"]],
+              [[c.case, f"{c.daf:.3f}" if c.daf is not None else "–", c.set_args]
+               for c in study.daf_cases]
+              + [[f"{REFERENCE}, W = {config.load.mass_kg / 1e3:g} t",
+                  f"{study.reference_daf:.2f}", "–"]],
               "Dynamic amplification of the configured sea at the configured cable length "
               f"({config.cable.length_m:g} m), uncompensated beside compensated; the code's "
               "factor is for a lift in air, a reference, not this lift's limit"),
-        save("dynamic_amplification", draw_daf,
-             "Dynamic amplification F_max / F_static of the sweep's cells against H_s, with "
-             "the 0027/ND offshore in-air DAF of the load as a reference line")]
+        f["dynamic_amplification"]]
     if result.operability is not None:
         blocks.insert(2, Table(["cable length [m]", "share of time operable"],
                                [[f"{L:g}", f"{100 * s:.1f} %"] for L, s in
                                 result.operability.items()],
                                f"Weather window at the site of {result.scatter}"))
-    payload = result.to_json_dict()
-    summary = {"folder": folder, "gains": g.gains, "cells_finished": len(result.cells),
-               "cells_failed": result.failed,
-               "allowable_hs": payload["allowable_hs"], "limiting_hs": payload["limiting_hs"],
-               "operability": payload.get("operability"),
-               "dynamic_amplification": {
-                   "reference_daf": reference, "reference": REFERENCE,
-                   "configured_sea": [{"case": c, "set": s, "daf": d} for c, s, d in daf_rows]}}
-    return Section("Operability", blocks), summary
+    return Section("Operability", blocks)

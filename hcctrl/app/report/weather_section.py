@@ -1,9 +1,13 @@
 """The report's weather-window section (``hcctrl report --sweep DIR --hindcast FILE``): the
 waiting on weather of the lift at the hindcast's site, per month, against the sweep's
-operation limit (``hcctrl window --hindcast`` in the report)."""
+operation limit (``hcctrl window --hindcast`` in the report).
+
+The report's task :func:`weather_study` draws the figure; :func:`weather_section` writes the
+section from the :class:`WeatherStudy`."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, Callable
 
 from matplotlib.figure import Figure as MplFigure
@@ -21,10 +25,38 @@ def _hours(value: float | None) -> str:
     return f"{value:.0f}" if value is not None else "–"
 
 
-def weather_section(analysis: HindcastAnalysis,
-                    save: Callable[[str, Callable[[], MplFigure], str], Figure]
-                    ) -> tuple[Section, dict[str, Any]]:
-    """The section and its ``summary.json`` entry (= ``hcctrl window --hindcast --json``)."""
+@dataclass(frozen=True, eq=False)
+class WeatherStudy:
+    """The weather-window section's content.
+
+    Attributes
+    ----------
+    analysis : HindcastAnalysis
+        The hindcast judged against the sweep's operation limit.
+    figure : Figure
+        The monthly statistics.
+    """
+
+    analysis: HindcastAnalysis
+    figure: Figure
+
+    def to_json_dict(self) -> dict[str, Any]:
+        """``summary.json`` ``weather_window``: ``hcctrl window --hindcast --json``."""
+        return self.analysis.to_json_dict()
+
+
+def weather_study(analysis: HindcastAnalysis,
+                  save: Callable[[str, Callable[[], MplFigure], str], Figure]) -> WeatherStudy:
+    """The analysis with its figure saved into the report."""
+    return WeatherStudy(analysis, save(
+        "weather_window", lambda: window_figure(analysis),
+        "Per month: probability that a window of T_R starting at a random time is workable, "
+        "share of the time workable, mean and P90 waiting time"))
+
+
+def weather_section(study: WeatherStudy) -> Section:
+    """The section "Weather window"."""
+    analysis = study.analysis
     setup, st, s = analysis.setup, analysis.statistics, analysis.series
     t = setup.times
     limit = ", ".join(f"{hs:.2f} m at {tp:g} s" for tp, hs in zip(setup.limit.tp_s,
@@ -51,9 +83,7 @@ def weather_section(analysis: HindcastAnalysis,
                 _hours(m.mean_wait_h), _hours(m.p90_wait_h), _pct(m.share_workable)]
                for m in (*st.months, st.whole)],
               "Waiting on weather per calendar month of the start (all years of the hindcast)"),
-        save("weather_window", lambda: window_figure(analysis),
-             "Per month: probability that a window of T_R starting at a random time is "
-             "workable, share of the time workable, mean and P90 waiting time"),
+        study.figure,
         BulletList(list(setup.notes)),
     ]
-    return Section("Weather window", blocks), analysis.to_json_dict()
+    return Section("Weather window", blocks)
