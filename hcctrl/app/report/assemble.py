@@ -301,7 +301,7 @@ def _collect(config: Config, out: Mapping[str, Any]) -> ReportResults:
         records=records,
         predictions=predictions, comparisons=tuple(compared),
         thesis=None if thesis is None else tuple(thesis),
-        verdict=design_verdict(design, records, compared, thesis, lowering.stable),
+        verdict=design_verdict(design, records, compared, thesis, lowering.operable),
         sea_figures=sea_figures,
         design_figures={name: out[f"figure:{name}"]
                         for name in (*DESIGN_FIGURE_CAPTIONS, "tension_schedule")},

@@ -54,9 +54,9 @@ class LoweringStudy:
     figures: tuple[Figure, ...]
 
     @property
-    def stable(self) -> dict[str, bool]:
-        """Gains mode -> the lowering stable throughout."""
-        return {mode: run.stable for mode, run in self.runs.items()}
+    def operable(self) -> dict[str, bool]:
+        """Gains mode -> every window of the lowering operable (:func:`sim.judge.judge_window`)."""
+        return {mode: run.operable for mode, run in self.runs.items()}
 
     def to_json_dict(self) -> dict[str, Any]:
         """``summary.json`` ``lowering``: ``hcctrl lower --json`` per gains mode."""

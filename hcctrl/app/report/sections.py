@@ -21,11 +21,7 @@ from hcctrl.app.report.results import ReportResults
 from hcctrl.app.report.robustness import robustness_section
 from hcctrl.app.report.sensing import sensing_section
 from hcctrl.app.report.sweep_section import operability_section
-from hcctrl.app.report.verdicts import (
-    ATTENUATION_TOLERANCE,
-    BINDING_FRACTION,
-    STROKE_TOLERANCE,
-)
+from hcctrl.app.report.verdicts import ATTENUATION_TOLERANCE, STROKE_TOLERANCE
 from hcctrl.app.report.weather_section import weather_section
 from hcctrl.config import Config, schema
 
@@ -91,7 +87,7 @@ def headline_table(r: ReportResults) -> Table:
          f"{reg.cable_force_static_N / 1e3:.0f} kN ({f_max / reg.cable_force_static_N:.2f} × "
          "static at most); " + (f"slack up to {pct(slack, 1)} of the time" if slack > 0
                                 else "never slack")],
-        [f"limits that bind (≥ {100 * BINDING_FRACTION:g} % used)",
+        [f"limits that bind (≥ {100 * r.config.criteria.binding_utilisation:g} % used)",
          "; ".join(binding) if binding else "none"],
     ], "Headline numbers (the three runs of the intact system)")
 
