@@ -27,7 +27,7 @@ from analysis.sensing import noise_amplification, noise_density, noise_grid, sen
 from analysis.servo import spool_tf
 from hcctrl.app.cli import main
 from hcctrl.config import load_config
-from sim.measurement import measurement_noise
+from sim.components.sensor import measurement_noise
 from sim.metrics import compute_metrics
 
 BASE = load_config(None, [])
@@ -173,6 +173,25 @@ def test_sim_reference_is_the_delayed_tip_heave():
     r = sim.run_simulation(config, analysis.resolve_controller(config))
     z, x_d = r.series["tip_heave_m"], r.series["piston_reference_m"]
     np.testing.assert_allclose(x_d[2:], -0.5 * z[:-2], atol=1e-12)
+
+
+@pytest.mark.parametrize("sea", ["regular", "irregular"])
+def test_sim_reference_between_steps_is_the_delayed_tip_heave(sea):
+    """A delay of no whole number of steps (0.1037 s at dt = 2 ms): the delay line's quintic
+    Hermite reading between steps against the TipMotion evaluated at t - tau, within its
+    O(h^6 z^(6)) interpolation error (ramp-in included)."""
+    from hcctrl.vessel import crane_tip_motion
+
+    tau = 0.1037
+    config = BASE.replace(**{**SHORT, **SEAS[sea], "sensor.delay_s": tau})
+    r = sim.run_simulation(config, analysis.resolve_controller(config))
+    tip = crane_tip_motion(config)
+    t = r.time_s[r.time_s > tau]
+    ramp = config.sim.ramp_s
+    s = np.clip((t - tau) / ramp, 0.0, 1.0)
+    late = tip.heave(t - tau) * s ** 3 * (10.0 - 15.0 * s + 6.0 * s * s)  # ramp at t - tau
+    x_d = r.series["piston_reference_m"][r.time_s > tau]
+    np.testing.assert_allclose(x_d, -0.5 * late, atol=1e-9)
 
 
 def test_sim_reference_is_the_highpass_filtered_tip_heave():

@@ -27,7 +27,7 @@ from analysis.controller_resolution import resolved_position_gain
 from analysis.design import DesignReport
 from analysis.design import design as linear_design
 from analysis.plots import FIGURES as DESIGN_FIGURES
-from analysis.plots import plot_tension_schedule
+from analysis.plots import tension_schedule_plot
 from analysis.robust import robust_design
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
@@ -77,7 +77,7 @@ from hcctrl.app.sweep import SweepResult
 from hcctrl.app.window import HindcastAnalysis
 from hcctrl.config import Config, load_config
 from hcctrl.controller import velocity_feedforward_gain
-from hcctrl.sea_plots import plot_heave_spectra, plot_tip_heave
+from hcctrl.sea_plots import heave_spectra_plot, tip_heave_plot
 from hcctrl.sea_report import SeaReport, sea_report
 from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
 
@@ -137,7 +137,7 @@ def sea_study(config: Config, figs: FigureFolder) -> tuple[SeaReport, tuple[Figu
 
         def draw_spectra() -> MplFigure:
             fig, ax = new_figure()
-            plot_heave_spectra(spectrum, ax=ax)
+            heave_spectra_plot(spectrum, ax=ax)
             return fig
 
         figures.append(figs.save("sea_spectra", draw_spectra,
@@ -147,7 +147,7 @@ def sea_study(config: Config, figs: FigureFolder) -> tuple[SeaReport, tuple[Figu
 
     def draw_tip() -> MplFigure:
         fig, ax = new_figure(height=3.6)
-        plot_tip_heave(tip, duration_s=excerpt, ax=ax)
+        tip_heave_plot(tip, duration_s=excerpt, ax=ax)
         return fig
 
     figures.append(figs.save("tip_heave", draw_tip,
@@ -163,7 +163,7 @@ def design_figure(figs: FigureFolder, name: str, design: DesignReport) -> Figure
 
 def schedule_figure(figs: FigureFolder, schedule: TensionSchedule) -> Figure:
     """The tension schedule's limits and recommended K_I over cable length."""
-    return figs.save("design_tension_schedule", lambda: plot_tension_schedule(schedule),
+    return figs.save("design_tension_schedule", lambda: tension_schedule_plot(schedule).figure,
                      "Cable-tension feedback: stability limits and recommended K_I over cable "
                      "length")
 

@@ -16,7 +16,7 @@ from typing import Any, Callable, Mapping
 from matplotlib.figure import Figure as MplFigure
 
 from hcctrl.app.lowering import LoweringRun
-from hcctrl.app.lowering_plots import plot_stroke, plot_tension_envelope, plot_window_attenuation
+from hcctrl.app.lowering_plots import stroke_plot, tension_envelope_plot, window_attenuation_plot
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
 from hcctrl.app.report.figures import FigureFolder
 from hcctrl.config import Config
@@ -24,13 +24,13 @@ from hcctrl.config import Config
 MODES = ("scheduled", "fixed")
 # name -> (plot of one run on an axes, caption, height per run [in])
 FIGURES: dict[str, tuple[Callable[..., Any], str, float]] = {
-    "lowering_tension": (plot_tension_envelope,
+    "lowering_tension": (tension_envelope_plot,
                          "Cable-force envelope per window against cable length, resonance band "
                          "shaded (top: scheduled, bottom: fixed gains)", 3.4),
-    "lowering_attenuation": (plot_window_attenuation,
+    "lowering_attenuation": (window_attenuation_plot,
                              "Attenuation per window against cable length (std form, detrended)",
                              2.6),
-    "lowering_stroke": (plot_stroke,
+    "lowering_stroke": (stroke_plot,
                         "Piston position against cable length with the stroke limits", 2.6),
 }
 

@@ -21,7 +21,7 @@ from hcctrl.app.report.figures import FigureFolder, new_figure
 from hcctrl.app.runs import VerificationRun, set_arguments, verification_run
 from hcctrl.config import Config
 from hcctrl.controller import THESIS_STATIC_FORCE
-from sim.plots import RUN_FIGURES, plot_heave
+from sim.plots import RUN_FIGURES, heave_plot
 from sim.result import SimulationResult
 
 FAULT_TIME_FRACTION = 0.5  # loss of supply at this fraction of the run when none is configured
@@ -163,7 +163,7 @@ def thesis_exact_tension_spec(exact_schedule: TensionSchedule, length_m: float) 
 
 def _heave_excerpt(result: SimulationResult) -> MplFigure:
     fig, ax = new_figure(height=3.6)
-    plot_heave(result, ax=ax)
+    heave_plot(result, ax=ax)
     end = float(result.time_s[-1])
     ax.set_xlim(max(end - EXCERPT_S, 0.0), end)
     return fig

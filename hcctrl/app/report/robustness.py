@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from analysis.robust import RobustDesign
-from analysis.robust_plots import plot_robust_margins
+from analysis.robust_plots import robust_margins_plot
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
 from hcctrl.app.report.figures import FigureFolder
 from hcctrl.config import Config
@@ -64,7 +64,7 @@ def worst_case_run(config: Config, design: str, robust: RobustDesign) -> Metrics
 
 def robust_figure(figs: FigureFolder, robust: RobustDesign) -> Figure:
     """The gain margin over the bulk modulus and the least cable-load mode damping."""
-    return figs.save(FIGURE_NAME, lambda: plot_robust_margins(robust),
+    return figs.save(FIGURE_NAME, lambda: robust_margins_plot(robust)[0, 0].figure,
                      "Gain margin over the bulk modulus at every point of the set, and the "
                      "least cable-load mode damping over the cable length")
 
