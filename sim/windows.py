@@ -22,7 +22,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from hcctrl.config import MIN_WINDOW_SAMPLES
-from sim.judge import Judgement, json_value, judge_window, judgement_fields
+from hcctrl.jsonout import json_value
+from sim.judge import Judgement, judge_window, judgement_fields
 from sim.spectra import analysis_window
 
 if TYPE_CHECKING:

@@ -7,13 +7,12 @@ same numbers for the same config.
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 from typing import Any
 
 import analysis
 import sim
-from hcctrl.config import Config
+from hcctrl.config import Config, load_config
 from hcctrl.controller import ControllerGains
 from sim.metrics import Metrics, compute_metrics
 
@@ -75,13 +74,11 @@ def set_arguments(overrides: dict[str, Any]) -> list[str]:
     return [f"{k}={json.dumps(v)}" for k, v in overrides.items()]
 
 
-def json_safe(value: Any) -> Any:
-    """``value`` with every non-finite float (nested in dicts, lists, tuples) as None, so that
-    it serialises as strict JSON."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
-    return value
+def warm_up() -> None:
+    """Compile (or load from numba's cache) the plant in this process with one short run.
+
+    The embedded baseline is used, whatever the config at hand: the compiled code depends only
+    on the argument types, which every config shares, and the baseline is always valid.
+    """
+    verification_run(load_config().replace(**{"sim.duration_s": 2.0, "sim.transient_s": 1.0,
+                                              "sim.ramp_s": 0.5}))

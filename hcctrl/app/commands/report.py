@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import json
+import contextlib
+import os
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -17,6 +18,15 @@ HELP = ("the design report: linear design, nonlinear verification, prediction vs
         "-> report.html, report.pdf, summary.json, figures/")
 EXAMPLE = "hcctrl report --config my_lift.toml --out lift-report"
 DEFAULT_OUT = "hcctrl-report"
+WRITING_STEP = "writing report.html, report.pdf, summary.json"
+
+
+def _cpus() -> int:
+    """CPUs this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on every platform
+        return os.cpu_count() or 1
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,6 +42,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--alpha", metavar="FILE",
                         help="with --hindcast: judge against OP_WF = alpha x OP_LIM from this "
                              "alpha table (`hcctrl window --alpha`)")
+    parser.add_argument("--workers", type=int, default=_cpus(), metavar="N",
+                        help="compute on N worker processes in parallel (default: the CPUs "
+                             "available); 1 computes in this process, one task after the other")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress display; print only the final path")
 
@@ -45,12 +58,15 @@ def input_files(config: Config) -> list[Path]:
 
 
 def run(args: argparse.Namespace, config: Config) -> int:
+    from hcctrl.app.report.execution import WorkerPool
     from hcctrl.app.report.output import staged_folder
     from hcctrl.app.report.progress import Progress
-    from hcctrl.app.runs import json_safe
     from hcctrl.app.sweep import load_sweep
+    from hcctrl.jsonout import dumps
     from sim.run import check_run_size
 
+    if args.workers < 1:
+        raise ConfigError("--workers", args.workers, "expected an integer >= 1")
     if args.hindcast and not args.sweep:
         raise ConfigError("--hindcast", args.hindcast, "needs --sweep DIR (its operation limit)")
     if args.alpha and not args.hindcast:
@@ -62,19 +78,31 @@ def run(args: argparse.Namespace, config: Config) -> int:
     check_run_size(config)  # a run too long or too large fails now, not after the design
     # fails before any computing if out is not writable or holds anything but a report
     inputs = [*input_files(config), *(Path(p) for p in (args.hindcast, args.alpha) if p)]
-    with staged_folder(out, inputs) as stage:
+    with staged_folder(out, inputs) as stage, contextlib.ExitStack() as workers:
+        # the workers import the numerical stack while this process does (started first)
+        pool = (workers.enter_context(WorkerPool(args.workers)) if args.workers > 1 else None)
         import matplotlib
 
         matplotlib.use("Agg")
-        from hcctrl.app.report.assemble import build_report, step_count
+        from hcctrl.app.report.assemble import build_report, report_tasks, step_count
+        from hcctrl.app.report.figures import FigureFolder
         from hcctrl.app.report.html import render_html
         from hcctrl.app.report.pdf import write_pdf
+        from hcctrl.app.report.sections import document
+        from hcctrl.app.report.summary import summary_json
 
-        progress = Progress(step_count(config) + 1, quiet=args.quiet)
-        doc, summary = build_report(config, stage, progress, sweep, weather)
-        with progress.step("writing report.html, report.pdf, summary.json"):
+        tasks = report_tasks(config, FigureFolder(stage / "figures"), sweep, weather)
+        progress = Progress(step_count(tasks) + 1, quiet=args.quiet)  # + writing the files
+        progress.note(f"computing on {args.workers} worker processes: the steps overlap, each "
+                      "prints its own compute time when it ends" if pool is not None else
+                      "computing in this process, one task after the other")
+        results = build_report(config, tasks, progress, pool)
+        workers.close()  # the workers' part is done
+        with progress.step(WRITING_STEP):
+            doc = document(results)
+            summary = summary_json(results, doc)
             summary["wall_time_s"] = time.perf_counter() - started
-            (stage / "summary.json").write_text(json.dumps(json_safe(summary), indent=2) + "\n")
+            (stage / "summary.json").write_text(dumps(summary) + "\n")
             (stage / "report.html").write_text(render_html(doc), encoding="utf-8")
             write_pdf(doc, stage / "report.pdf")
     print(f"report written in {time.perf_counter() - started:.1f} s: "

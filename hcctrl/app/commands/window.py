@@ -10,7 +10,6 @@ of ``--alpha`` (OP_WF). The engine is :mod:`hcctrl.app.window`.
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 from hcctrl.app.output_file import check_output_folder
@@ -54,10 +53,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace, config: Config) -> int:
-    from hcctrl.app.runs import json_safe
     from hcctrl.app.sweep import load_sweep
     from hcctrl.app.sweep.store import CONFIG, SweepStore
     from hcctrl.app.window import forecast_analysis, hindcast_analysis, window_setup
+    from hcctrl.jsonout import dumps
     from hcctrl.weather_restricted import read_alpha_table
 
     if args.config is not None:
@@ -77,7 +76,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
     else:
         analysis = forecast_analysis(setup, args.forecast)
         text = format_forecast(analysis)
-    payload = json.dumps(json_safe(analysis.to_json_dict()), indent=1, allow_nan=False) + "\n"
+    payload = dumps(analysis.to_json_dict(), indent=1) + "\n"
     written = _write_outputs(args.out, mode, payload, analysis) if args.out is not None else []
     if args.json:
         print(payload, end="")

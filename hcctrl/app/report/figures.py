@@ -33,9 +33,3 @@ class FigureFolder:
         save_figure(fig, path)
         plt.close(fig)  # some plotters draw through pyplot, which would keep the figure
         return Figure(path, caption)
-
-    def adopt(self, path: Path, name: str, caption: str) -> Figure:
-        """Move an already written PNG in as ``<name>.png``."""
-        target = self.folder / f"{name}.png"
-        path.replace(target)
-        return Figure(target, caption)

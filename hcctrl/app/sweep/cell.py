@@ -18,7 +18,7 @@ from typing import Any, Mapping
 
 from hcctrl.app.runs import set_arguments, verification_run
 from hcctrl.app.sweep.grid import Cell, SweepGrid, cell_config, cell_overrides
-from hcctrl.config import Config, load_config
+from hcctrl.config import Config
 from hcctrl.dynamic_amplification import dynamic_amplification_factor
 from sim.judge import CRITERIA, SIGNIFICANT_FACTOR
 
@@ -186,13 +186,3 @@ def run_cell(config: Config, grid: SweepGrid, cell: Cell) -> CellRecord:
                       **values, end_stop_hit=m.end_stop_hit, stable=m.stable,
                       kp=_finite(run.gains.kp), sim_wall_time_s=m.wall_time_s,
                       cell_wall_time_s=time.perf_counter() - started)
-
-
-def warm_up() -> None:
-    """Compile (or load from numba's cache) the plant in this process with one short run.
-
-    The embedded baseline is used, whatever the sweep's config: the compiled code depends only
-    on the argument types, which every config shares, and the baseline is always valid.
-    """
-    verification_run(load_config().replace(**{"sim.duration_s": 2.0, "sim.transient_s": 1.0,
-                                              "sim.ramp_s": 0.5}))
