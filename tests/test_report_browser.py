@@ -12,6 +12,9 @@ import shutil
 
 import pytest
 
+# the session's baseline report (tests/conftest.py) is built once: under pytest-xdist both
+# report modules run in the worker that built it
+pytestmark = pytest.mark.xdist_group("baseline_report")
 VIEWPORT = (1280, 800)  # a laptop screen [CSS px]
 BROWSERS = ("chromium", "chromium-browser", "google-chrome")
 
