@@ -31,6 +31,8 @@ from hcctrl.units import PA_PER_BAR
 KP_6DB = "6dB"  # controller.kp keyword: the 6 dB gain of (6.37)
 MIN_CABLE_LENGTH_M = 1.0  # shortest cable a run may haul in to (K_c = EA/L grows without bound)
 MIN_WINDOW_SAMPLES = 4  # output samples the analysis window needs (std, spectrum)
+# the operability criteria of [criteria], judged by sim.judge (each a utilisation value / limit)
+CRITERIA = ("min_tension", "max_tension", "stroke", "spool", "load_heave", "stable")
 
 
 def key(

@@ -85,7 +85,7 @@ from typing import TYPE_CHECKING, Any, Mapping
 import numpy as np
 from scipy.signal import detrend
 
-from hcctrl.config import MIN_WINDOW_SAMPLES, CriteriaConfig
+from hcctrl.config import CRITERIA, MIN_WINDOW_SAMPLES, CriteriaConfig
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
 from hcctrl.dynamic_amplification import dynamic_amplification_factor
 from hcctrl.jsonout import json_value
@@ -103,7 +103,6 @@ from sim.spectra import cable_load_band, load_velocity_spectrum
 if TYPE_CHECKING:
     from sim.result import SimulationResult
 
-CRITERIA = ("min_tension", "max_tension", "stroke", "spool", "load_heave", "stable")
 SIGNIFICANT_FACTOR = 4.0  # significant amplitude of a narrow-band response: 4 sigma (H_1/3 = 4 sqrt m0)
 NON_FINITE = "non_finite"  # the plant's event: a state became NaN/inf, the run stopped
 UNSTABLE = "unstable"  # the plant's event: the cable force beyond its bound

@@ -241,16 +241,16 @@ def test_a_store_written_before_the_daf_was_kept_is_read_and_resumed(tmp_path, c
 
 
 def test_a_cell_that_raises_is_recorded_failed_and_the_sweep_goes_on(tmp_path, monkeypatch):
-    from hcctrl.app.sweep import cell as cell_module
+    from hcctrl.app import runs as runs_module  # run_cell takes verification_run from here
 
-    real = cell_module.verification_run
+    real = runs_module.verification_run
 
     def fragile(config):
         if config.sea.hs_m == 3.0 and config.sea.tp_s == 8.0:
             raise RuntimeError("solver exploded")
         return real(config)
 
-    monkeypatch.setattr(cell_module, "verification_run", fragile)
+    monkeypatch.setattr(runs_module, "verification_run", fragile)
     assert _sweep(tmp_path, "--workers", "1") == 0
     result = json.loads((tmp_path / "sweep.json").read_text())
     failed = [c for c in result["cells"] if c["status"] == "failed"]

@@ -382,3 +382,21 @@ def test_bad_window_input_exits_2_with_one_line(baseline_sweep, tmp_path, capsys
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and field in err and "Traceback" not in err
     assert sorted(p.name for p in files["users"].iterdir()) == ["notes.txt"]
+
+
+def test_window_reads_the_sweep_without_the_plant_or_the_design_stack(baseline_sweep,
+                                                                      baseline_hindcast):
+    """Issue 15 (each command imports what it needs): `hcctrl window` judges a stored sweep's
+    limit against a hindcast; it runs no plant and designs nothing, so neither numba, the
+    plant (sim), the linear design (analysis) nor python-control is imported."""
+    import subprocess
+    import sys
+
+    heavy = ("numba", "control", "sim", "analysis")
+    probe = ("import sys\nfrom hcctrl.app.cli import main\n"
+             f"code = main(['window', '--sweep', {str(baseline_sweep)!r}, '--hindcast', "
+             f"{str(baseline_hindcast)!r}, '--json'])\n"
+             f"print(code, sorted(m for m in {heavy!r} if m in sys.modules), file=sys.stderr)")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                          timeout=120)
+    assert done.stderr.strip().splitlines()[-1] == "0 []", done.stderr

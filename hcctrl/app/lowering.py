@@ -43,6 +43,7 @@ from hcctrl.controller import LOWERING_GAIN_MODES as GAIN_MODES
 from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.errors import ConfigError
 from hcctrl.jsonout import json_value
+from hcctrl.payout import lowering_duration
 from sim.windows import LengthWindow, length_windows, time_at_length
 
 MAX_WINDOWS = 10_000  # per-window results of one lowering (each is judged on its samples)
@@ -141,16 +142,6 @@ class LoweringRun:
             "energy_J": json_value(r.energy),
             "wall_time_s": r.wall_time_s,
         }
-
-
-def lowering_duration(config: Config) -> float:
-    """Payout time (the winch's start and stop ramps, ``winch.ramp_s``, included) plus the
-    hold [s]; with speed 0 the hold alone."""
-    low = config.lowering
-    if low.speed_m_s == 0.0:
-        return low.hold_s
-    cruise = (low.end_length_m - low.start_length_m) / low.speed_m_s
-    return cruise + min(config.winch.ramp_s, cruise) + low.hold_s
 
 
 def lowering_config(config: Config) -> Config:

@@ -33,9 +33,9 @@ from hcctrl.app.report.plan import (
     judged_runs,
 )
 from hcctrl.app.report.predictions import RunPrediction
+from hcctrl.config import CRITERIA
 from hcctrl.sea_report import SeaReport
 from sim.events import CABLE_LOAD_MODE
-from sim.judge import CRITERIA
 from sim.metrics import Metrics
 
 ATTENUATION_TOLERANCE = 0.03  # |predicted - measured| that still "agrees" [fraction]

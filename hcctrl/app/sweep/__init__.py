@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from typing import Any
 
 from hcctrl.app.sweep.cell import CellRecord
-from hcctrl.app.sweep.executor import run_dask, run_local, run_serial
 from hcctrl.app.sweep.grid import Cell, SweepGrid
 from hcctrl.app.sweep.limits import OperationLimit, operation_limit
 from hcctrl.app.sweep.progress import SweepProgress
@@ -43,6 +42,9 @@ def execute(store: SweepStore, cells: list[Cell], *, workers: int = 1,
         Address of a Dask scheduler to submit the cells to.
     progress : SweepProgress, optional
     """
+    # the executors import the plant (cell runs); reading a sweep back needs none of it
+    from hcctrl.app.sweep.executor import run_dask, run_local, run_serial
+
     with store.appender() as out:
         def on_result(record: CellRecord) -> None:
             out.append(record)

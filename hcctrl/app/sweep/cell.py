@@ -16,11 +16,9 @@ import time
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from hcctrl.app.runs import set_arguments, verification_run
 from hcctrl.app.sweep.grid import Cell, SweepGrid, cell_config, cell_overrides
-from hcctrl.config import Config
+from hcctrl.config import CRITERIA, Config
 from hcctrl.dynamic_amplification import dynamic_amplification_factor
-from sim.judge import CRITERIA, SIGNIFICANT_FACTOR
 
 # the ``hcctrl simulate --json`` values a cell keeps (the criteria's inputs and the headline)
 METRIC_KEYS = ("attenuation", "cable_force_min_N", "cable_force_max_N", "cable_force_static_N",
@@ -163,6 +161,11 @@ def run_cell(config: Config, grid: SweepGrid, cell: Cell) -> CellRecord:
     CellRecord
         The run's judgement (its metrics), or ``status = "failed"`` with the error.
     """
+    # the run's stack (sim, analysis) is imported here, not with the module: reading a stored
+    # sweep's records (hcctrl window, report --sweep) needs none of it
+    from hcctrl.app.runs import set_arguments, verification_run
+    from sim.judge import SIGNIFICANT_FACTOR
+
     started = time.perf_counter()
     where = dict(hs_m=cell.hs_m, tp_s=cell.tp_s, length_m=cell.length_m, seed=cell.seed,
                  set=tuple(set_arguments(cell_overrides(grid, cell))))

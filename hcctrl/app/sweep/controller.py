@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from analysis.controller_resolution import lowering_tension_design
 from hcctrl.config import Config
 
 
@@ -79,6 +78,10 @@ def design_tension_gains(config: Config, length_m: float) -> TensionGains:
 
     The one place a sweep asks the tension design for its controller.
     """
+    # the design stack (python-control) only when gains are designed, not when a stored
+    # sweep's gains are read back
+    from analysis.controller_resolution import lowering_tension_design
+
     point = lowering_tension_design(config, length_m)
     if point.status != "ok":
         return TensionGains(length_m=float(length_m), integral_gain=0.0, proportional_gain=0.0,

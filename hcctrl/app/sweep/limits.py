@@ -28,9 +28,8 @@ from typing import Any, Sequence
 
 from hcctrl.app.sweep.grid import SweepGrid
 from hcctrl.app.sweep.results import GridPoint
-from hcctrl.config import LoweringConfig
+from hcctrl.config import CRITERIA, LoweringConfig
 from hcctrl.weather_window import LimitCurve
-from sim.judge import CRITERIA
 
 GRID_TOP = "grid_top"  # every grid point operable: the limit lies above the sweep
 MISSING = "unfinished"  # a grid point whose runs have not all finished

@@ -27,9 +27,9 @@ from matplotlib.patches import Patch, Rectangle
 from hcctrl.app.sweep.grid import SweepGrid
 from hcctrl.app.sweep.limits import GRID_TOP, MISSING, OperationLimit
 from hcctrl.app.sweep.results import GridPoint
+from hcctrl.config import CRITERIA
 from hcctrl.plotting import axes_or_new, new_figure, panels_or_new
 from hcctrl.weather_window import LimitCurve
-from sim.judge import CRITERIA
 
 FAILED_COLOURS = dict(zip((*CRITERIA, "failed"), ("tab:blue", "tab:orange", "tab:green",
                                                   "tab:purple", "tab:olive", "tab:red",

@@ -15,7 +15,7 @@ from typing import Any, Sequence
 
 from hcctrl.app.sweep.cell import CellRecord
 from hcctrl.app.sweep.grid import SweepGrid
-from sim.judge import CRITERIA
+from hcctrl.config import CRITERIA
 
 
 @dataclass(frozen=True)

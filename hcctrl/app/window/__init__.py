@@ -16,12 +16,12 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from hcctrl.app.lowering import lowering_duration
 from hcctrl.app.sweep import SweepResult
 from hcctrl.app.sweep.limits import GRID_TOP
 from hcctrl.config import Config
 from hcctrl.errors import ConfigError
 from hcctrl.metocean import MetoceanSeries, iso_utc, read_metocean
+from hcctrl.payout import lowering_duration
 from hcctrl.weather_restricted import (
     WEATHER_RESTRICTED_MAX_H,
     AlphaTable,
