@@ -18,11 +18,9 @@ import argparse
 import json
 import subprocess
 import sys
-import tarfile
-import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from reference import ROOT, reference_tree
 
 IN_PROCESS = r"""
 import json, sys, time
@@ -63,13 +61,7 @@ def main() -> None:
                         help="git revision to compare with (default main)")
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        archive = Path(tmp) / "ref.tar"
-        subprocess.run(["git", "archive", "-o", str(archive), args.reference], cwd=ROOT,
-                       check=True)
-        ref = Path(tmp) / "ref"
-        with tarfile.open(archive) as tar:
-            tar.extractall(ref, filter="data")
+    with reference_tree(args.reference) as ref:
         rows = {name: _in_process(source, args.repeat)
                 for name, source in ((args.reference, ref), ("this checkout", ROOT))}
     names = list(rows)
