@@ -18,27 +18,15 @@ import argparse
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
-from reference import BEFORE, ROOT, reference_tree
-
-RUN = ("import sys; sys.path.insert(0, sys.argv[1]); "
-       "from hcctrl.app.cli import main; sys.exit(main(sys.argv[2:]))")
-
-
-def _seconds(source: Path, argv: list[str]) -> float:
-    t = time.perf_counter()
-    done = subprocess.run([sys.executable, "-c", RUN, str(source), *argv], cwd=source,
-                          capture_output=True)
-    elapsed = time.perf_counter() - t
-    return elapsed if done.returncode == 0 else float("nan")
+from reference import BEFORE, CLI, ROOT, command_seconds, reference_tree
 
 
 def _window_inputs(folder: Path) -> list[str]:
     """A 2 x 2 sweep of 12 s runs at 500 m (this checkout) and a 60-day hourly hindcast."""
     sweep = folder / "sweep"
-    subprocess.run([sys.executable, "-c", RUN, str(ROOT), "sweep", "--hs", "1,2", "--tp", "6,8",
+    subprocess.run([sys.executable, "-c", CLI, str(ROOT), "sweep", "--hs", "1,2", "--tp", "6,8",
                     "--length", "500", "--gains", "configured", "--set", "sim.duration_s=12",
                     "--set", "sim.transient_s=6", "--set", "sim.ramp_s=3", "--set",
                     "controller.static_force_estimate=load-mass", "--out", str(sweep)],
@@ -64,7 +52,7 @@ def main() -> None:
         for _ in range(args.repeat):
             for name, source in trees:
                 for key, argv in commands.items():
-                    times[name][key].append(_seconds(source, argv))
+                    times[name][key].append(command_seconds(source, argv))
     best = {name: {key: min(t) for key, t in rows.items()} for name, rows in times.items()}
     names = list(best)  # min over a failed command's nan is nan
     print(f"{'wall [s], best of ' + str(args.repeat):<24s} "

@@ -14,15 +14,10 @@ folder first on ``sys.path`` (:mod:`reference`), so both columns come from the s
 from __future__ import annotations
 
 import argparse
-import json
-import subprocess
-import sys
-import time
-from pathlib import Path
 
-from reference import BEFORE, ROOT, reference_tree
+from reference import BEFORE, BEST_OF, ROOT, command_seconds, measured_in, reference_tree
 
-IN_PROCESS = r"""
+IN_PROCESS = BEST_OF + r"""
 import json, sys, time
 sys.path.insert(0, sys.argv[1])
 from hcctrl.config import load_config
@@ -30,11 +25,6 @@ from analysis.design import design
 from analysis.robust import robust_design
 from analysis.tension_feedback import tension_gain_schedule
 config = load_config()
-def best(f, n):
-    times = []
-    for _ in range(n):
-        t = time.perf_counter(); f(); times.append(time.perf_counter() - t)
-    return min(times)
 def with_schedule():
     d = design(config)
     tension_gain_schedule(config, d.servo, d.gains.kp)
@@ -43,21 +33,6 @@ print(json.dumps({"design": best(lambda: design(config), n),
                   "design + schedule": best(with_schedule, n),
                   "robust": best(lambda: robust_design(config), 1)}))
 """
-
-
-def _in_process(source: Path, repeat: int) -> dict[str, float]:
-    out = subprocess.run([sys.executable, "-c", IN_PROCESS, str(source), str(repeat)],
-                         check=True, capture_output=True, text=True, cwd=source).stdout
-    return json.loads(out.strip().splitlines()[-1])
-
-
-def _command(source: Path, args: list[str]) -> float:
-    t = time.perf_counter()
-    subprocess.run([sys.executable, "-c", "import sys; sys.path.insert(0, sys.argv[1]); "
-                    "from hcctrl.app.cli import main; sys.exit(main(sys.argv[2:]))",
-                    str(source), "design", *args, "--json"], check=True, cwd=source,
-                   capture_output=True)
-    return time.perf_counter() - t
 
 
 def main() -> None:
@@ -69,9 +44,11 @@ def main() -> None:
     with reference_tree(args.reference) as ref:
         rows = {}
         for name, source in ((args.reference, ref), ("this checkout", ROOT)):
-            timing = _in_process(source, args.repeat)
-            timing["hcctrl design --schedule (command)"] = _command(source, ["--schedule"])
-            timing["hcctrl design --robust (command)"] = _command(source, ["--robust"])
+            timing = measured_in(source, IN_PROCESS, str(args.repeat))
+            timing["hcctrl design --schedule (command)"] = command_seconds(
+                source, ["design", "--schedule", "--json"])
+            timing["hcctrl design --robust (command)"] = command_seconds(
+                source, ["design", "--robust", "--json"])
             rows[name] = timing
     names = list(rows)
     print(f"{'[s]':<40s} " + " ".join(f"{n:>14s}" for n in names) + f" {'ratio':>8s}")

@@ -15,14 +15,10 @@ come from the same machine state.
 from __future__ import annotations
 
 import argparse
-import json
-import subprocess
-import sys
-from pathlib import Path
 
-from reference import ROOT, reference_tree
+from reference import BEST_OF, ROOT, measured_in, reference_tree
 
-IN_PROCESS = r"""
+IN_PROCESS = BEST_OF + r"""
 import json, sys, time
 sys.path.insert(0, sys.argv[1])
 from hcctrl.app.lowering import lowering_run
@@ -31,11 +27,6 @@ from hcctrl.config import load_config
 from sim.metrics import compute_metrics
 from sim.windows import length_windows
 config = load_config()
-def best(f, n):
-    times = []
-    for _ in range(n):
-        t = time.perf_counter(); f(); times.append(time.perf_counter() - t)
-    return min(times)
 n = int(sys.argv[2])
 verification_run(config.replace(**{"sim.duration_s": 2.0, "sim.transient_s": 1.0,
                                    "sim.ramp_s": 0.5}))  # compile (or load) the plant first
@@ -49,12 +40,6 @@ print(json.dumps({
 """
 
 
-def _in_process(source: Path, repeat: int) -> dict[str, float]:
-    out = subprocess.run([sys.executable, "-c", IN_PROCESS, str(source), str(repeat)],
-                         check=True, capture_output=True, text=True, cwd=source).stdout
-    return json.loads(out.strip().splitlines()[-1])
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reference", default="main",
@@ -62,7 +47,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     with reference_tree(args.reference) as ref:
-        rows = {name: _in_process(source, args.repeat)
+        rows = {name: measured_in(source, IN_PROCESS, str(args.repeat))
                 for name, source in ((args.reference, ref), ("this checkout", ROOT))}
     names = list(rows)
     print(f"{'[s]':<32s} " + " ".join(f"{n:>14s}" for n in names) + f" {'ratio':>8s}")
