@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import json
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hcctrl.errors import ConfigError
+from hcctrl.output_directory import prepare_output_directory
 from sim.plots import save_run_figures
 
 if TYPE_CHECKING:
@@ -42,25 +41,6 @@ class RunOutputs:
     def all_paths(self) -> list[Path]:
         """Every written file."""
         return [self.timeseries_csv, self.metrics_json, *self.figures.values()]
-
-
-def prepare_output_directory(directory: str | Path, *, field: str = "--out") -> Path:
-    """Create ``directory`` if needed and check that it is writable, before any computing.
-
-    Raises
-    ------
-    ConfigError
-        If it cannot be created or written to.
-    """
-    path = Path(directory)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise ConfigError(field, str(directory),
-                          f"expected a directory that can be created ({exc.strerror})") from None
-    if not path.is_dir() or not os.access(path, os.W_OK | os.X_OK):
-        raise ConfigError(field, str(directory), "expected a writable directory")
-    return path
 
 
 def write_timeseries_csv(result: SimulationResult, path: str | Path) -> Path:

@@ -20,9 +20,10 @@ import pytest
 from hcctrl.config import MIN_WINDOW_SAMPLES, load_config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
+from hcctrl.output_directory import prepare_output_directory
 from sim.events import Event
 from sim.metrics import compute_metrics
-from sim.output import prepare_output_directory, write_run_outputs, write_timeseries_csv
+from sim.output import write_run_outputs, write_timeseries_csv
 from sim.plots import RUN_FIGURES, save_run_figures
 from sim.result import CHANNELS, SimulationResult
 from sim.spectra import load_velocity_spectrum, welch_spectrum

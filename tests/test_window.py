@@ -400,3 +400,17 @@ def test_window_reads_the_sweep_without_the_plant_or_the_design_stack(baseline_s
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                           timeout=120)
     assert done.stderr.strip().splitlines()[-1] == "0 []", done.stderr
+
+
+def test_window_out_that_cannot_be_made_exits_2_before_computing(baseline_sweep,
+                                                                 baseline_hindcast, tmp_path,
+                                                                 capsys):
+    """An --out under a file (it cannot be created) is a one-line error naming --out, checked
+    before the windows are computed (it was a traceback after them)."""
+    blocker = tmp_path / "file"
+    blocker.write_text("mine")
+    assert main(["window", "--sweep", str(baseline_sweep), "--hindcast",
+                 str(baseline_hindcast), "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--out" in err and "Traceback" not in err
+    assert blocker.read_text() == "mine"

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Iterable
 
 from hcctrl.errors import ConfigError
+from hcctrl.output_directory import prepare_output_directory
 
 MANIFEST = ".hcctrl-output.json"
 _SHOWN = 5  # foreign entries named in the error
@@ -90,6 +91,4 @@ def claim_output_folder(directory: str | Path, command: str, *,
             raise ConfigError(field, str(directory), f"expected a new or empty folder, or an "
                               f"earlier `hcctrl {command} --out` folder ({MANIFEST}); it holds "
                               f"{shown}, which {command} would not overwrite")
-    from sim.output import prepare_output_directory  # creates it, checks that it is writable
-
     return OutputFolder(path=prepare_output_directory(path, field=field), command=command)

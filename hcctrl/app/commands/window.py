@@ -15,6 +15,7 @@ from pathlib import Path
 from hcctrl.app.output_file import check_output_folder
 from hcctrl.config import Config, load_config
 from hcctrl.errors import ConfigError
+from hcctrl.output_directory import prepare_output_directory
 
 HELP = ("weather windows of the lift: waiting on weather per month from a hindcast, or GO / "
         "NO-GO from a forecast, against the operation's limiting H_s of a sweep")
@@ -65,6 +66,7 @@ def run(args: argparse.Namespace, config: Config) -> int:
     mode = "hindcast" if args.hindcast is not None else "forecast"
     if args.out is not None:
         check_output_folder(args.out, "--out", OWN_FILES, "one of an earlier hcctrl window")
+        prepare_output_directory(args.out)
     store = SweepStore.open_existing(args.sweep, field="--sweep", for_writing=False)
     lift = load_config(store.folder / CONFIG, args.overrides)
     alpha = read_alpha_table(args.alpha) if args.alpha is not None else None
@@ -94,8 +96,7 @@ def _write_outputs(out: str, mode: str, payload: str, analysis) -> list[Path]:
     from hcctrl.app.window.plots import forecast_figure, window_figure
     from hcctrl.plotting import save_figure
 
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = Path(out)  # made ready in run(), before the computing
     json_name, figure_name = OUTPUTS[mode]
     fig = window_figure(analysis) if mode == "hindcast" else forecast_figure(analysis)
     for name, write in ((json_name, lambda p: p.write_text(payload, encoding="utf-8")),

@@ -21,6 +21,7 @@ from hcctrl.app.sweep.controller import TensionGains
 from hcctrl.app.sweep.grid import Cell, SweepGrid, with_designed_gains
 from hcctrl.config import Config, load_config
 from hcctrl.errors import ConfigError
+from hcctrl.output_directory import prepare_output_directory
 
 MANIFEST = "manifest.json"
 CONFIG = "config.toml"
@@ -113,12 +114,7 @@ class SweepStore:
                                   "same command, or --resume alone, or use another directory")
             return cls(folder, _grid(stored), config)
         grid = with_designed_gains(config, grid)
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise ConfigError("--out", str(folder),
-                              f"expected a directory that can be created ({exc.strerror})"
-                              ) from None
+        prepare_output_directory(folder)
         _write_atomic(folder / CONFIG, tomli_w.dumps(config.to_dict()))
         _write_atomic(folder / MANIFEST, json.dumps(_manifest(grid, config), indent=1) + "\n")
         return cls(folder, grid, config)
