@@ -365,6 +365,11 @@ class ControllerConfig:
     velocity_feedforward: bool = key("", "add K_v x_d' to the spool command, K_v = A_p/K_q (the "
                                      "inverse of the servo's velocity gain (6.33)); x_d' is the "
                                      "velocity of the motion part -z_meas/2 of the reference")
+    stretch_feedforward: bool = key("", "raise the sheave by half the cable's elastic stretch "
+                                    "under the set point's drag and inertia along the winch's "
+                                    "payout, x_ff = dF L / (2 EA): the load follows the payout "
+                                    "path through the winch's start and stop instead of sinking "
+                                    "(or rising) by dF L / EA")
     delay_compensation: bool = key("", "predict the measured heave sensor.delay_s ahead by its "
                                    "first-order Taylor series z_meas + tau z_meas' (the MRU's "
                                    "heave velocity); amplifies the sensor noise")

@@ -118,6 +118,7 @@ PARAMETERS = Layout("plant parameter", (
     real("winch_ramp_s", "speed ramp at the start and the stop"),
     # motion sensing, spool dynamics, feedforward and delay compensation
     real("velocity_feedforward_gain", "K_v [m/(m/s)], 0 = off"),
+    switch("stretch_feedforward", "sheave feedforward of the set point's payout stretch"),
     real("prediction_horizon_s", "delay compensation: z_meas predicted this far ahead, 0 = off"),
     real("sensor_delay_s", "tau of the motion sensor"),
     real("highpass_omega_rad_s", "heave-filter corner w_c, 0 = no filter"),
@@ -359,6 +360,7 @@ def plant_parameters(config: Config, gains: ControllerGains, equilibrium: Equili
                       else abs(config.winch.stop_length_m - cable.length_m)),
         winch_ramp_s=config.winch.ramp_s,
         velocity_feedforward_gain=gains.velocity_feedforward_gain,
+        stretch_feedforward=config.controller.stretch_feedforward,
         prediction_horizon_s=sensor.delay_s if config.controller.delay_compensation else 0.0,
         sensor_delay_s=sensor.delay_s,
         highpass_omega_rad_s=(0.0 if sensor.highpass_period_s is None

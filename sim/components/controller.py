@@ -1,6 +1,8 @@
 """Compensator control law: P position control toward x_d = -z_meas/2 (6.1) with cable-tension
 feedback on the reference (section 6.7), optional velocity feedforward K_v x_d' and delay
-compensation of the measured heave (first-order prediction z + tau z').
+compensation of the measured heave (first-order prediction z + tau z'), and the sheave
+feedforward of the cable's elastic stretch under the set point's drag and inertia along the
+winch's payout (:func:`stretch_feedforward`).
 
 :func:`control_law` is the controller's block in :func:`sim.plant.evaluate`: measured heave and
 cable force in, spool command out; it integrates the tension feedback's two states (the
@@ -82,25 +84,49 @@ def gains_at(length_m: float, tension: np.record) -> tuple[float, float]:
 
 
 @jit_internal
+def payout_dynamic_force(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
+                         p: np.record) -> float:
+    """The part of the set point the winch's motion adds to the static force [N]: the drag
+    (6.5) at the load's quasi-static speed, the payout speed plus the rate at which the new
+    cable stretches, d(F_c0 L / EA)/dt = (F_c0 + mu g L) payout' / EA, and the inertia
+    -(M + mu L) payout'' of the load and the lumped cable during the winch's ramps (the load
+    moves down, z up, as the winch pays out)."""
+    w = p.rope_weight_estimate_kg_m  # the believed submerged weight per length
+    length = p.length0_m + payout_m
+    static = p.static_cable_force_N + w * p.g * payout_m
+    load_speed = payout_speed_m_s * (1.0 + (static + w * p.g * length) / p.ea_N)
+    return (morison_drag(p.drag_half_rho_cd_a, -load_speed)
+            - (p.load_mass_kg + p.cable_mass_per_length_kg_m * length) * payout_accel_m_s2)
+
+
+@jit_internal
 def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
                     p: np.record) -> float:
     """The tension feedback's set point [N]: the cable force that carries the load along the
     winch's payout profile, (6.4) without waves. The static F_c0(L) = F_c0(0) + mu g payout
     (the submerged weight grows with the cable paid out, at the rope weight w^ the controller
-    believes, ``controller.rope_weight_estimate_kg_m``); the drag (6.5) at the load's
-    quasi-static speed, the payout speed plus the rate at which the new cable stretches,
-    d(F_c0 L / EA)/dt = (F_c0 + mu g L) payout' / EA; and the inertia of the load and the
-    lumped cable during the winch's ramps. Without the last two the integral term would
-    drive the sheave to pull the cable in as the winch pays it out: at a payout speed v an
-    error dF moves the sheave by dF / (2 dD/dv) per second (a neutral mode of force control).
+    believes, ``controller.rope_weight_estimate_kg_m``) plus :func:`payout_dynamic_force`, the
+    drag and inertia of the load moving with the winch. Without the latter the integral term
+    would drive the sheave to pull the cable in as the winch pays it out: at a payout speed v
+    an error dF moves the sheave by dF / (2 dD/dv) per second (a neutral mode of force
+    control).
     """
-    w = p.rope_weight_estimate_kg_m  # the believed submerged weight per length
-    g = p.g
-    length = p.length0_m + payout_m
-    static = p.static_cable_force_N + w * g * payout_m
-    load_speed = payout_speed_m_s * (1.0 + (static + w * g * length) / p.ea_N)
-    return (static + morison_drag(p.drag_half_rho_cd_a, -load_speed)
-            - (p.load_mass_kg + p.cable_mass_per_length_kg_m * length) * payout_accel_m_s2)
+    return (p.static_cable_force_N + p.rope_weight_estimate_kg_m * p.g * payout_m
+            + payout_dynamic_force(payout_m, payout_speed_m_s, payout_accel_m_s2, p))
+
+
+@jit_internal
+def stretch_feedforward(dynamic_force_N: float, length_m: float, ea_N: float) -> float:
+    """Sheave feedforward x_ff = dF L / (2 EA) of a set-point change dF [m] (up positive).
+
+    The cable (6.2) stretches by dF L / EA under dF; a sheave displacement x lengthens the
+    cable's path by 2x (two cable parts, fig. 6.1), so raising the sheave by half the stretch
+    keeps the load where it was. With dF = :func:`payout_dynamic_force` this is the inverse
+    of the lumped cable-load model along the payout: the load follows the payout path with the
+    cable force of the set point (x_ff = -(M + mu L) payout'' L / (2 EA) during the ramps),
+    and the cable-load mode is not excited by the winch's start and stop.
+    """
+    return 0.5 * dynamic_force_N * length_m / ea_N
 
 
 @jit_internal
@@ -118,24 +144,27 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
     """The spool command [m] from the measured heave (z, z', z'') and the cable force.
 
     The set point follows the payout profile (a lowering) plus the drift remedy's tracked
-    offset of the static force; the tension gains (``tension``, a
+    offset of the static force, and the reference the elastic stretch of its drag and inertia
+    (:func:`stretch_feedforward`, ``controller.stretch_feedforward``); the tension gains (``tension``, a
     :data:`sim.layout.TENSION_GAINS` record) follow L(t). The fault reaction centres the
     spool as the bypass opens (section 6.8.2); no active cylinder, no command.
     """
     z_m, v_m = predicted_heave(measured[0], measured[1], measured[2], p.prediction_horizon_s)
-    payout_part = force_set_point(cable.payout_m, cable.payout_speed_m_s,
-                                  cable.payout_acceleration_m_s2, p) - p.static_cable_force_N
+    v_w, a_w = cable.payout_speed_m_s, cable.payout_acceleration_m_s2
+    payout_part = force_set_point(cable.payout_m, v_w, a_w, p) - p.static_cable_force_N
     f_set = payout_part + x.force_estimate_N
     force_error = cable.force_N - f_set
+    x_ff = (stretch_feedforward(payout_dynamic_force(cable.payout_m, v_w, a_w, p),
+                                cable.length_m, p.ea_N) if p.stretch_feedforward else 0.0)
     if x.tension_engaged > 0.5:
         k_i, k_pt = gains_at(cable.length_m, tension)
-        x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
+        x_d = x_ff + piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
         dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
                                                     p.integral_leak_rate)
         dx.force_estimate_N = p.force_reference_rate * force_error
         dx.engagement_sum_N_s = 0.0
     else:  # the engagement phase: P only, averaging the static force of t = 0
-        x_d = -0.5 * z_m
+        x_d = x_ff - 0.5 * z_m
         dx.tension_integral_m = 0.0
         dx.force_estimate_N = 0.0
         dx.engagement_sum_N_s = cable.force_N - payout_part
