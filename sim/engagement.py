@@ -29,7 +29,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from hcctrl.config import Config
-from hcctrl.dimensioning import G, static_cable_force
+from hcctrl.dimensioning import static_cable_force
+from hcctrl.payout import quasi_static_load_path
 
 if TYPE_CHECKING:
     from sim.result import SimulationResult
@@ -78,19 +79,6 @@ def _moving_average(x: np.ndarray, n: int) -> np.ndarray:
     """Means of the n consecutive samples starting at each index (len(x) - n + 1 values)."""
     c = np.concatenate(([0.0], np.cumsum(x)))
     return (c[n:] - c[:-n]) / n
-
-
-def quasi_static_load_path(config: Config, payout_m: np.ndarray) -> np.ndarray:
-    """The load's position along the payout without waves or force errors [m]: -payout less
-    the growth of the static stretch F_c0(L) L / EA (6.2) from its value at t = 0."""
-    length0 = config.cable.length_m
-    length = length0 + payout_m
-
-    def stretch(L: np.ndarray | float) -> np.ndarray | float:
-        force = static_cable_force(config) + config.cable.submerged_weight_kg_m * G * (L - length0)
-        return force * L / config.cable.ea_N
-
-    return -payout_m - (stretch(length) - stretch(length0))
 
 
 def engagement_transient(result: SimulationResult) -> EngagementTransient | None:

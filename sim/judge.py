@@ -12,11 +12,15 @@ loads over everything after the previous window up to the window's last sample, 
 window of a run takes everything to the run's end (a run that stopped early reports its stop
 there):
 
-* attenuation, std form 1 - sigma(z_lo + payout) / sigma(z_tip), and amplitude form
-  1 - ptp / ptp (the trend of the load is -payout: it follows the paid-out cable). In a run
-  that pays out cable (its length changes) the load motion is also linearly detrended per window:
-  the load sinks quasi-statically as the paid-out cable stretches, F_c0 L / EA (20 m at
-  3000 m for the baseline), which is not wave motion;
+* attenuation, std form 1 - sigma(z_lo - trend) / sigma(z_tip), and amplitude form
+  1 - ptp / ptp. The trend of the load is its quasi-static path along the payout
+  (:func:`hcctrl.payout.quasi_static_load_path`: -payout less the growth of the static
+  stretch F_c0(L) L / EA, 20 m at 3000 m for the baseline), which is not wave motion; it
+  bends where the winch starts and stops, which a straight line cannot follow (2 cm in the
+  10 s stop at 0.5 m/s on 3000 m of the steel rope example). In a run that pays out cable
+  (its length changes) the load motion less that path is also linearly detrended per
+  window: a static-force error dF of the tension feedback (the engagement's estimate, the
+  rope weight) moves the load by dF L / EA, slowly as L grows;
 * the cable force range, F_c0 at the window's mean length (6.4), the dynamic amplification
   F_max / F_c0, the slack share, the largest snap load after a re-tensioning (within one
   cable-load period 2 pi / omega_c), the piston stroke, the spool use and the share of the
@@ -89,6 +93,7 @@ from hcctrl.config import CRITERIA, MIN_WINDOW_SAMPLES, CriteriaConfig
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
 from hcctrl.dynamic_amplification import dynamic_amplification_factor
 from hcctrl.jsonout import json_value
+from hcctrl.payout import quasi_static_load_path
 from hcctrl.units import PA_PER_BAR
 from sim.events import (
     ANALYSIS_WINDOW,
@@ -323,8 +328,9 @@ def judge_window(result: SimulationResult, samples: np.ndarray, *,
     t = result.time_s[w]
     length = s["cable_length_m"]
     z_tip = s["tip_heave_m"][w]
-    z_lo = s["load_position_m"][w] + s["winch_payout_m"][w]  # the trend of the load: -payout
-    if z_lo.size > 1 and np.ptp(length) > 0.0:  # the run pays out: the cable stretches
+    # the trend of the load: its quasi-static path along the payout (0 at rest)
+    z_lo = s["load_position_m"][w] - quasi_static_load_path(cfg, s["winch_payout_m"][w])
+    if z_lo.size > 1 and np.ptp(length) > 0.0:  # the run pays out: slow estimate errors
         z_lo = detrend(z_lo, type="linear")
     f_c = s["cable_force_N"][w]
     oscillation = f_c - s["cable_force_set_point_N"][w]

@@ -6,8 +6,9 @@ length, [L0 + k w, L0 + (k + 1) w), and, when the winch stops and holds, one mor
 the hold at the final length. Each window is judged by :func:`sim.judge.judge_window`, the
 judge of every run, over its samples after the analysis start (``sim.transient_s``; windows
 that end before it, or hold fewer than ``hcctrl.config.MIN_WINDOW_SAMPLES`` samples, are left
-out): attenuation with the load motion linearly detrended (the quasi-static sinking of the load
-as the paid-out cable stretches, F_c0 L / EA, is not wave motion), force range and snap loads,
+out): attenuation of the load motion about its quasi-static path along the payout (the
+sinking of the load as the paid-out cable stretches, F_c0 L / EA, is not wave motion; the
+judge's trend), force range and snap loads,
 stroke and spool, stability and the operability criteria at the window's mean length. Every
 event of the run belongs to exactly one window: the first takes those before it (the ramp-in),
 each the ones after its predecessor's last sample, the last those to the run's end.

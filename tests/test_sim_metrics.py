@@ -21,6 +21,7 @@ from hcctrl.config import MIN_WINDOW_SAMPLES, load_config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import cable_load_frequency, static_cable_force
 from hcctrl.output_directory import prepare_output_directory
+from hcctrl.payout import quasi_static_load_path
 from sim.events import Event
 from sim.metrics import compute_metrics
 from sim.output import write_run_outputs, write_timeseries_csv
@@ -60,7 +61,8 @@ def regular(amplitude=1.5, attenuation=0.9, payout_speed=0.0, **more) -> Simulat
     channels = dict(
         tip_heave_m=lambda t: amplitude * np.sin(W_WAVE * t),
         tip_velocity_m_s=lambda t: amplitude * W_WAVE * np.cos(W_WAVE * t),
-        load_position_m=lambda t: a_lo * np.sin(W_WAVE * t + 0.3) - payout_speed * t,
+        load_position_m=lambda t: (a_lo * np.sin(W_WAVE * t + 0.3)
+                                   + quasi_static_load_path(BASE, payout_speed * t)),
         load_velocity_m_s=lambda t: a_lo * W_WAVE * np.cos(W_WAVE * t + 0.3) - payout_speed,
         winch_payout_m=lambda t: payout_speed * t)
     channels.update(more.pop("channels", {}))
@@ -77,7 +79,9 @@ def test_attenuation_of_a_scaled_sine_is_the_scale_both_forms():
 
 
 def test_attenuation_removes_the_winch_payout_trend():
-    """The load's expected position is -payout; lowering must not count as motion."""
+    """The load's expected position is its quasi-static path, -payout less the growth of the
+    static stretch F_c0(L) L / EA (6.2) (1.02 m after 150 m of payout here); lowering must
+    not count as motion."""
     still = compute_metrics(regular(attenuation=0.95))
     lowering = compute_metrics(regular(attenuation=0.95, payout_speed=0.5))
     assert lowering.attenuation == pytest.approx(still.attenuation, abs=1e-9)

@@ -87,16 +87,23 @@ def gains_at(length_m: float, tension: np.record) -> tuple[float, float]:
 def payout_dynamic_force(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
                          p: np.record) -> float:
     """The part of the set point the winch's motion adds to the static force [N]: the drag
-    (6.5) at the load's quasi-static speed, the payout speed plus the rate at which the new
-    cable stretches, d(F_c0 L / EA)/dt = (F_c0 + mu g L) payout' / EA, and the inertia
-    -(M + mu L) payout'' of the load and the lumped cable during the winch's ramps (the load
-    moves down, z up, as the winch pays out)."""
+    (6.5) at the load's quasi-static speed and the inertia of the load and the lumped cable
+    at its quasi-static acceleration (the load moves down, z up, as the winch pays out).
+
+    The load's quasi-static path is -payout less the growth of the static stretch
+    F_c0(L) L / EA (6.2), whose slope in the payout is c = (F_c0(L) + w g L) / EA: the load
+    moves at payout' (1 + c) and accelerates at payout'' (1 + c) (the v^2 dc/dL term is
+    below 1e-8 m/s^2). The factor matters at depth: 1 + c = 1.007 at 3000 m of the steel
+    rope example, 120 N of the stop's 17 kN, which the integral term would otherwise turn
+    into a centimetre of load motion.
+    """
     w = p.rope_weight_estimate_kg_m  # the believed submerged weight per length
     length = p.length0_m + payout_m
     static = p.static_cable_force_N + w * p.g * payout_m
-    load_speed = payout_speed_m_s * (1.0 + (static + w * p.g * length) / p.ea_N)
-    return (morison_drag(p.drag_half_rho_cd_a, -load_speed)
-            - (p.load_mass_kg + p.cable_mass_per_length_kg_m * length) * payout_accel_m_s2)
+    path_rate = 1.0 + (static + w * p.g * length) / p.ea_N  # 1 + c
+    return (morison_drag(p.drag_half_rho_cd_a, -payout_speed_m_s * path_rate)
+            - (p.load_mass_kg + p.cable_mass_per_length_kg_m * length)
+            * payout_accel_m_s2 * path_rate)
 
 
 @jit_internal
