@@ -258,8 +258,8 @@ def test_full_lowering_scheduled_stable_through_the_resonance_band():
     0.5 m/s (5910 s): the scheduled gains keep every
     window stable through the resonance band of (6.3) (1148-3383 m: the upper band edge at
     1148 m and the modal frequency at 2166 m are crossed), where the fixed 3000 m gains leave
-    the cables up to ~1300 m in a spool-saturated limit cycle (measured: spool at its limit
-    > 99 % of the windows up to 1000 m, cable force 624-1294 kN at 50-100 m)."""
+    the cables up to ~1500 m in a spool-saturated limit cycle (measured at bb9405a: spool at
+    its limit > 98 % of each window up to 1000 m, cable force 631-1291 kN at 50-100 m)."""
     baseline = load_config(overrides=EXACT_STATIC_FORCE)
     scheduled = lowering_run(baseline, "scheduled")
     assert scheduled.stable and scheduled.result.energy_balance_error < 1e-4

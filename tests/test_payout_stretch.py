@@ -1,5 +1,6 @@
-"""The winch's start and stop without load motion: the sheave feedforward of the cable's stretch
-(issue 14 §3; ``controller.stretch_feedforward``, :func:`sim.components.controller.stretch_feedforward`).
+"""The winch's start and stop without load motion: the sheave feedforward of the cable's
+stretch (issue 14 §3; ``controller.stretch_feedforward``,
+:func:`sim.components.controller.stretch_feedforward`).
 
 Physics checked, on the steel wire rope example (examples/steel_wire_rope.toml): while the winch
 accelerates the payout, the set point (6.4) along the payout adds the inertia

@@ -129,9 +129,11 @@ def stretch_feedforward(dynamic_force_N: float, length_m: float, ea_N: float) ->
     The cable (6.2) stretches by dF L / EA under dF; a sheave displacement x lengthens the
     cable's path by 2x (two cable parts, fig. 6.1), so raising the sheave by half the stretch
     keeps the load where it was. With dF = :func:`payout_dynamic_force` this is the inverse
-    of the lumped cable-load model along the payout: the load follows the payout path with the
-    cable force of the set point (x_ff = -(M + mu L) payout'' L / (2 EA) during the ramps),
-    and the cable-load mode is not excited by the winch's start and stop.
+    of the lumped cable-load model along the payout: the load follows its quasi-static path
+    with the cable force of the set point (x_ff = -(M + mu L) payout'' (1 + c) L / (2 EA)
+    during the ramps, less the drag's small share), and the winch's start and stop give the
+    cable-load mode no input. The servo's lag behind x_ff is what remains (the velocity
+    feedforward K_v acts on the motion part of the reference only).
     """
     return 0.5 * dynamic_force_N * length_m / ea_N
 
@@ -152,9 +154,9 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
 
     The set point follows the payout profile (a lowering) plus the drift remedy's tracked
     offset of the static force, and the reference the elastic stretch of its drag and inertia
-    (:func:`stretch_feedforward`, ``controller.stretch_feedforward``); the tension gains (``tension``, a
-    :data:`sim.layout.TENSION_GAINS` record) follow L(t). The fault reaction centres the
-    spool as the bypass opens (section 6.8.2); no active cylinder, no command.
+    (:func:`stretch_feedforward`, ``controller.stretch_feedforward``); the tension gains
+    (``tension``, a :data:`sim.layout.TENSION_GAINS` record) follow L(t). The fault reaction
+    centres the spool as the bypass opens (section 6.8.2); no active cylinder, no command.
     """
     z_m, v_m = predicted_heave(measured[0], measured[1], measured[2], p.prediction_horizon_s)
     v_w, a_w = cable.payout_speed_m_s, cable.payout_acceleration_m_s2
