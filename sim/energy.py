@@ -9,7 +9,7 @@ dissipated or leaving - servo-valve throttling, balance valve, the fallback bypa
 (after a supply-monitor trip), leakage, viscous and Coulomb friction, end-stop contact
 damping, drag, relief valve, the loss-of-supply drain and the power carried back to a
 pressurised tank. The stored energies (:func:`sim.plant.stored_energy`,
-:data:`sim.layout.STORED_ENERGIES`) are evaluated at the start and the end. The closure residual
+:data:`sim.plant.STORED_ENERGIES`) are evaluated at the start and the end. The closure residual
 
     residual = dE_stored - (supplied - dissipated)
 
@@ -30,8 +30,8 @@ from typing import Mapping
 
 import numpy as np
 
-from sim.layout import ENERGY_FLOWS, N_SUPPLIED, STORED_ENERGIES
-from sim.plant import stored_energy
+from sim.layout import ENERGY_FLOWS, N_SUPPLIED
+from sim.plant import STORED_ENERGIES, stored_energy
 
 SCALE_FLOOR_J = 1.0  # a run at rest moves no energy: its residual is judged against 1 J
 
@@ -62,7 +62,7 @@ class EnergyAudit:
 
 def stored_energies(t: float, x: np.ndarray, params: np.ndarray, z_tip: float,
                     v_tip: float) -> np.ndarray:
-    """Stored energies at one instant [J], in :data:`sim.layout.STORED_ENERGIES` order.
+    """Stored energies at one instant [J], in :data:`sim.plant.STORED_ENERGIES` order.
 
     ``x`` and ``params`` are one state and one parameter record (shape (1,)).
     """

@@ -9,7 +9,6 @@ just enough to feed the leakage), the supply pressure from the droop of the swas
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from scipy.optimize import brentq
@@ -18,7 +17,7 @@ from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import G, dimension, passive_precharge_pressure, static_cable_force
 from hcctrl.errors import ConfigError
-from sim.components.valve import orifice_shape
+from sim.components.valve import orifice_gain, orifice_shape
 
 
 @dataclass(frozen=True)
@@ -61,13 +60,6 @@ def controller_static_force(config: Config) -> float:
     load_error = 0.0 if estimate is None else estimate - config.load.mass_kg
     rope_error = rope_weight_estimate(config) - config.cable.submerged_weight_kg_m
     return static_cable_force(config) + (load_error + rope_error * config.cable.length_m) * G
-
-
-def orifice_gain(config: Config) -> float:
-    """C_d b sqrt(2/rho): per-port orifice q = C_d b x_v sqrt(2 dp / rho), (6.18) and (6.22)."""
-    dim = dimension(config)
-    return (config.valve.discharge_coefficient * dim.flow_area_coefficient_m
-            * math.sqrt(2.0 / config.supply.oil_density_kg_m3))
 
 
 def static_equilibrium(config: Config, gains: ControllerGains) -> Equilibrium:

@@ -6,7 +6,7 @@ event its line in :func:`detect`), or in :mod:`sim.run` (the run ends early) or
 :mod:`sim.judge` (judged after the run) for the others. The compiled detector reads the
 plant's state and signals by name (:mod:`sim.layout`) and keeps its memory of the conditions
 in a record of :data:`DETECTOR_FLAGS`, per kind (indexed by the ``IntEnum`` of the codes), and
-records an event on a condition's rising edge.
+records an event on a condition's rising edge; its parameters are declared in :data:`EVENTS`.
 """
 
 from __future__ import annotations
@@ -17,8 +17,11 @@ from typing import Callable
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import static_cable_force
 from hcctrl.units import PA_PER_BAR
 from sim.compiled import jit_entry, jit_internal
+from sim.declaration import Declaration, OperatingPoint
 from sim.records import Layout, count, real, switch, table
 
 
@@ -254,3 +257,22 @@ def detect_at(t: float, x: np.ndarray, sig: np.ndarray, p: np.ndarray, flags: np
     """:func:`detect` called from Python, each record as an array of one (the dispatcher
     types those from a cached key; a record scalar costs microseconds per argument)."""
     detect(t, x[0], sig[0], p[0], flags[0], log[0])
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def event_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float]:
+    """The 'unstable' threshold and the events' rate limit."""
+    sim = point.config.sim
+    return dict(unstable_force_N=sim.unstable_force_ratio * static_cable_force(point.config),
+                event_interval_s=sim.event_interval_s)
+
+
+EVENTS = Declaration(
+    element="event detector",
+    parameters=(
+        real("unstable_force_N", "'unstable' event above this cable force"),
+        real("event_interval_s", "rate limit of the events of one kind"),
+    ),
+    parameter_values=event_parameters,
+)

@@ -12,12 +12,18 @@ caller evaluates the tip motion and passes it in, so the same :func:`evaluate` s
 fixed-step loop, the solve_ivp reference path and the linearisation. So are the inputs of the
 motion sensor: the tip kinematics at t - tau and the measurement noise (n, n', n''); the
 controller acts on the measured heave, the cable on the true one.
+
+:data:`PLANT` declares what the connection itself holds (gravity, the tip motion as signals
+and channels, the vessel's work on the plant); :data:`STORED_ENERGIES` the stored energies of
+the audit, which :func:`stored_energy` evaluates.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G
 from sim.compiled import jit_entry, jit_internal
 from sim.components.controller import control_law
 from sim.components.gas import gas_energy, passive_cylinder
@@ -26,8 +32,36 @@ from sim.components.mechanics import cable, end_stop_energy, load, sheave, winch
 from sim.components.sensor import measured_heave
 from sim.components.supply import fault_reaction
 from sim.components.valve import spool
+from sim.declaration import Declaration, OperatingPoint
+from sim.records import Layout, real
 
 Kinematics = tuple[float, float, float]  # (z [m], z' [m/s], z'' [m/s^2])
+
+
+def _gravity(point: OperatingPoint, gains: ControllerGains) -> dict[str, float]:
+    return dict(g=G)
+
+
+PLANT = Declaration(
+    element="plant connection",
+    parameters=(real("g", "gravity [m/s^2]"),),
+    parameter_values=_gravity,
+    signals=(
+        real("tip_heave_m", "crane-tip heave z (ramp applied)"),
+        real("tip_velocity_m_s", "crane-tip heave velocity"),
+    ),
+    channels=(("tip_heave_m", "tip_heave_m"), ("tip_velocity_m_s", "tip_velocity_m_s")),
+    energy_supplied=("vessel_work",),
+)
+
+STORED_ENERGIES = Layout("stored energy", (
+    real("kinetic", "sheave (earth frame) and load [J]"),
+    real("potential", "sheave weight and the load's submerged weight [J]"),
+    real("cable_strain", "1/2 K_c dL+^2 [J]"),
+    real("gas", "passive gas [J]"),
+    real("oil_compression", "both chambers and the supply line [J]"),
+    real("end_stop_strain", "end-stop contact [J]"),
+))
 
 
 @jit_entry
@@ -71,7 +105,7 @@ def evaluate(t: float, x: np.record, p: np.record, tension: np.record, tip: Kine
 @jit_entry
 def stored_energy(t: float, x: np.record, p: np.record, z_tip: float, v_tip: float,
                   out: np.record) -> None:
-    """Stored energies [J] (:data:`sim.layout.STORED_ENERGIES`), filled into ``out``.
+    """Stored energies [J] (:data:`STORED_ENERGIES`), filled into ``out``.
 
     Kinetic: sheave (earth frame, v_p + z_tip') and load with the lumped cable mass;
     potential: sheave weight and the submerged weight of load and cable (buoyancy included);

@@ -71,6 +71,21 @@ def table(name: str, description: str, dtype: str, length: int) -> Quantity:
     return Quantity(name, description, dtype, (length,))
 
 
+def unique_names(what: str, names: Iterable[str]) -> tuple[str, ...]:
+    """``names`` as a tuple.
+
+    Raises
+    ------
+    ValueError
+        A name occurs twice (``what``: what one name names, for the message).
+    """
+    names = tuple(names)
+    if len(set(names)) != len(names):
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        raise ValueError(f"{what} names declared twice: {repeated}")
+    return names
+
+
 class Layout:
     """An ordered set of named quantities and the structured dtype that holds one record.
 
@@ -89,10 +104,7 @@ class Layout:
                  fingerprint: str | None = None) -> None:
         self.what = what
         self.quantities: tuple[Quantity, ...] = tuple(quantities)
-        self.names: tuple[str, ...] = tuple(q.name for q in self.quantities)
-        if len(set(self.names)) != len(self.names):
-            repeated = sorted({n for n in self.names if self.names.count(n) > 1})
-            raise ValueError(f"{what} names declared twice: {repeated}")
+        self.names = unique_names(what, (q.name for q in self.quantities))
         fields: list = [(q.name, q.dtype, q.shape) for q in self.quantities]
         if fingerprint is not None:
             fields[0] = ((fingerprint, fields[0][0]), *fields[0][1:])

@@ -1,11 +1,14 @@
 """The plant's named layout (:mod:`sim.layout`, issue 16): every parameter, state, signal and
-channel declared once by name; compiled code reads no constants of other modules, takes no
+channel declared once by name, by the element that computes it (:mod:`sim.declaration`);
+compiled code reads no constants of other modules, takes no
 argument whose numba type names a Python class, and numba's disk cache compiles anew when a
 layout or a compiled source changes instead of serving stale machine code."""
 
 from __future__ import annotations
 
+import ast
 import builtins
+import dataclasses
 import dis
 import importlib
 import inspect
@@ -26,14 +29,17 @@ from numba.core.registry import CPUDispatcher
 import sim
 from hcctrl.controller import ControllerGains, TensionGainTable
 from sim.components.controller import gains_at
+from sim.equilibrium import static_equilibrium
 from sim.integrate import record
 from sim.layout import (
     CHANNEL_SOURCE_INDEX,
     CHANNEL_SOURCES,
     CHANNELS,
+    ELEMENTS,
     MAX_TENSION_KNOTS,
     SIGNALS,
     STATES,
+    plant_parameters,
     tension_gains,
 )
 from sim.records import Layout, real, switch
@@ -60,6 +66,57 @@ def test_every_channel_records_its_declared_source():
                     else signals[SIGNALS.index(source)])
         assert value == expected, name
     assert CHANNELS == sim.CHANNELS and len(set(CHANNELS)) == len(CHANNELS)
+
+
+def _written(source: str, record: str) -> set[str]:
+    """Fields of ``record`` (``dx``, ``sig``) that ``source`` assigns (``dx.a = dx.b = ...``,
+    ``sig.a, sig.b = ...``)."""
+    fields = set()
+    for node in ast.walk(ast.parse(source)):
+        targets = node.targets if isinstance(node, ast.Assign) else []
+        for target in targets:
+            for item in (target.elts if isinstance(target, ast.Tuple) else [target]):
+                if (isinstance(item, ast.Attribute) and isinstance(item.value, ast.Name)
+                        and item.value.id == record):
+                    fields.add(item.attr)
+    return fields
+
+
+def test_each_element_declares_exactly_the_rates_and_signals_its_module_writes():
+    """A state's rate and a signal are declared by the module that writes them, and every
+    declared state's rate is written (RK4's stage rows are reused: a rate nobody writes would
+    carry a stale value)."""
+    modules = [inspect.getmodule(element.parameter_values) for element in ELEMENTS]
+    assert len(set(modules)) == len(ELEMENTS)
+    for element, module in zip(ELEMENTS, modules):
+        source = inspect.getsource(module)
+        rates = {s.quantity.name for s in element.states} | {
+            f"energy_{flow}" for flow in element.energy_supplied + element.energy_leaving}
+        assert _written(source, "dx") == rates, element.element
+        assert _written(source, "sig") == {q.name for q in element.signals}, element.element
+
+
+def test_parameter_values_that_do_not_match_their_declaration_are_refused(baseline,
+                                                                             monkeypatch):
+    """An element's parameter function must give exactly its own declared names; the error
+    names the element and the names."""
+    import sim.layout
+
+    gains = ControllerGains(kp=0.08)
+    eq = static_equilibrium(baseline, gains)
+    valve = next(e for e in ELEMENTS if e.element.startswith("servo valve"))
+
+    def short(point, gains):
+        values = dict(valve.parameter_values(point, gains))
+        del values["spool_max_m"]
+        return dict(values, kp=1.0)
+
+    elements = tuple(dataclasses.replace(e, parameter_values=short) if e is valve else e
+                     for e in ELEMENTS)
+    monkeypatch.setattr(sim.layout, "ELEMENTS", elements)
+    with pytest.raises(ValueError, match=r"servo valve.*missing \['spool_max_m'\], "
+                                         r"undeclared \['kp'\]"):
+        plant_parameters(baseline, gains, eq)
 
 
 def test_a_layout_refuses_repeated_names_and_values_that_do_not_match_it():

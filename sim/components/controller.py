@@ -11,14 +11,20 @@ until t_e the controller runs P-only (the tension terms off) and integrates the 
 force less the payout part of its set point; :func:`engage` then sets F^_c0 to that mean and
 starts the integral term at -K_P e(t_e), so that the reference shift is continuous
 (bumpless).
+
+The controller's data is declared in :data:`CONTROLLER`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
 from sim.compiled import jit_entry, jit_inline, jit_internal
 from sim.components.mechanics import Cable, morison_drag
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.equilibrium import controller_static_force, rope_weight_estimate
+from sim.records import real
 
 
 @jit_internal
@@ -165,3 +171,74 @@ def engage(x: np.record, p: np.record, tension: np.record, sig: np.record) -> No
     _, k_pt = gains_at(sig.cable_length_m, tension)
     x.tension_integral_m = -k_pt * error
     x.tension_engaged = 1.0
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def controller_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float]:
+    """K_p, the drift remedy's rates, the feedforward and delay compensation, the engagement
+    phase's end t_e and the rope weight the set point believes (the tension gains over the
+    cable length: :func:`sim.layout.tension_gains`)."""
+    config = point.config
+    return dict(
+        kp=gains.kp,
+        engagement_time_s=point.engagement_time_s,
+        rope_weight_estimate_kg_m=rope_weight_estimate(config),
+        force_reference_rate=gains.force_reference_rate,
+        integral_leak_rate=gains.integral_leak_rate,
+        spool_offset_m=0.0,
+        velocity_feedforward_gain=gains.velocity_feedforward_gain,
+        prediction_horizon_s=(config.sensor.delay_s if config.controller.delay_compensation
+                              else 0.0),
+    )
+
+
+def _force_scale(p: np.void) -> float:
+    return max(p["static_cable_force_N"], 1.0)
+
+
+CONTROLLER = Declaration(
+    element="controller",
+    parameters=(
+        # controller (6.1, section 6.7)
+        real("kp", "K_p [m/m]"),
+        real("engagement_time_s", "t_e: the tension feedback engages here, on a step (0 = "
+                                  "engaged from t = 0)"),
+        real("rope_weight_estimate_kg_m", "w^, the submerged rope weight per length the set "
+                                          "point believes [kg/m]"),
+        real("force_reference_rate", "1/T_f of the tracked static force (drift remedy), "
+                                     "0 = none"),
+        real("integral_leak_rate", "1/T_a of the force-error integral (drift remedy), 0 = none"),
+        real("spool_offset_m", "added to the controller output (linearisation input), 0 in "
+                               "runs"),
+        # feedforward and delay compensation
+        real("velocity_feedforward_gain", "K_v [m/(m/s)], 0 = off"),
+        real("prediction_horizon_s", "delay compensation: z_meas predicted this far ahead, "
+                                     "0 = off"),
+    ),
+    parameter_values=controller_parameters,
+    states=(
+        state("tension_integral_m", "integral term of the tension feedback, int K_I (F_c - "
+                                    "F_set) dt with its leak [m]",
+              scale=lambda p: p["half_stroke_m"]),  # a reference shift [m]
+        state("force_estimate_N", "F^_c0, the static force the tension feedback tracks [N]",
+              start=lambda point: controller_static_force(point.config), scale=_force_scale),
+        state("tension_engaged", "0 during the P-only engagement phase, 1 once the tension "
+                                 "feedback is engaged (a mode: constant between resets)",
+              start=lambda point: 0.0 if point.engagement_time_s > 0.0 else 1.0,
+              moves=lambda p: False),  # set by the engagement's reset only
+        state("engagement_sum_N_s", "int (F_c - the set point's payout part) dt of the "
+                                    "engagement phase [N s]",
+              scale=lambda p: _force_scale(p) * max(p["engagement_time_s"], 1.0),
+              moves=lambda p: p["engagement_time_s"] > 0.0),
+    ),
+    signals=(
+        real("piston_reference_m", "x_d, the controller's piston reference"),
+        real("cable_force_set_point_N", "F_set of the tension feedback"),
+    ),
+    channels=(
+        ("piston_reference_m", "piston_reference_m"),
+        ("cable_force_set_point_N", "cable_force_set_point_N"),
+        ("static_force_estimate_N", "force_estimate_N"),
+    ),
+)

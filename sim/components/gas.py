@@ -1,4 +1,5 @@
-"""Passive pneumatic cylinder: polytropic gas in both chambers, (6.14)-(6.16)."""
+"""Passive pneumatic cylinder: polytropic gas in both chambers, (6.14)-(6.16); its data
+declared in :data:`GAS`."""
 
 from __future__ import annotations
 
@@ -6,7 +7,11 @@ import math
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
 from sim.compiled import jit_entry, jit_inline
+from sim.components.hydraulics import pressure_scale
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.records import real, switch
 
 
 @jit_entry
@@ -46,3 +51,35 @@ def passive_cylinder(x: np.record, p: np.record, dx: np.record, sig: np.record) 
     dx.p_p2 = gas_pressure_rate(p_p2, v_g2, -a_p2 * x.v_p, p.kappa)
     sig.gas_volume_m3 = v_g1
     return p_p1 * a_p1 - p_p2 * a_p2
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def gas_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float | bool]:
+    """The passive cylinder's areas, volumes and polytropic index [SI]."""
+    pas = point.config.passive
+    return dict(passive_enabled=pas.enabled, area_p1_m2=pas.area_piston_side_m2,
+                area_p2_m2=pas.area_rod_side_m2, volume_p10_m3=pas.gas_volume_m3,
+                volume_p20_m3=pas.rod_side_volume_m3, kappa=pas.polytropic_index)
+
+
+GAS = Declaration(
+    element="passive gas cylinder",
+    parameters=(
+        switch("passive_enabled", "passive cylinder fitted"),
+        real("area_p1_m2", "A_P1, gas side"),
+        real("area_p2_m2", "A_P2, rod side"),
+        real("volume_p10_m3", "V_P1(0)"),
+        real("volume_p20_m3", "V_P2(0)"),
+        real("kappa", "polytropic index"),
+    ),
+    parameter_values=gas_parameters,
+    states=(
+        state("p_p1", "passive gas-side absolute pressure [Pa]",
+              start=lambda point: point.equilibrium.p_p1_Pa, scale=pressure_scale),
+        state("p_p2", "passive rod-side absolute pressure [Pa]",
+              start=lambda point: point.equilibrium.p_p2_Pa, scale=pressure_scale),
+    ),
+    signals=(real("gas_volume_m3", "passive gas volume V_P1 (0 without the passive cylinder)"),),
+    channels=(("p_p1_Pa", "p_p1"), ("p_p2_Pa", "p_p2"), ("gas_volume_m3", "gas_volume_m3")),
+)

@@ -2,16 +2,20 @@
 
 :func:`active_cylinder` is the block of :func:`sim.plant.evaluate` that connects the supply
 (:mod:`sim.components.supply`), the servo valve's ports (:mod:`sim.components.valve`) and the
-two chambers, and books their power flows.
+two chambers, and books their power flows; its data is declared in :data:`HYDRAULICS`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
+from hcctrl.units import PA_PER_BAR
 from sim.compiled import jit_inline, jit_internal
 from sim.components.supply import supply
 from sim.components.valve import port_flows
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.records import real, switch
 
 
 @jit_internal
@@ -91,3 +95,67 @@ def active_cylinder(t: float, x: np.record, p: np.record, x_v: float, bypass_ope
     sig.relief_flow_m3_s = flows.relief_m3_s
     sig.balance_valve_holding = 1.0 if ports.holding else 0.0
     return p_a1 * a_1 - p_a2 * a_2
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def hydraulics_parameters(point: OperatingPoint,
+                          gains: ControllerGains) -> dict[str, float | bool]:
+    """The active cylinder's areas and volumes, the oil, the leakage and the supply line [SI]."""
+    config, dim = point.config, point.dimensioning
+    sup = config.supply
+    return dict(
+        active_enabled=config.active.enabled,
+        area_a1_m2=dim.piston_area_m2,
+        area_a2_m2=dim.piston_area_m2,
+        volume_a10_m3=dim.chamber_volume_m3,
+        volume_a20_m3=dim.chamber_volume_m3,
+        beta_Pa=sup.oil_bulk_modulus_Pa,
+        internal_leakage_m3_s_Pa=config.valve.internal_leakage_m3_s_Pa,
+        external_leakage_m3_s_Pa=config.valve.external_leakage_m3_s_Pa,
+        line_volume_m3=sup.line_volume_m3,
+        tank_Pa=sup.tank_pressure_Pa,
+    )
+
+
+def pressure_scale(p: np.void) -> float:
+    """Typical magnitude of a pressure state [Pa]: the supply pressure, at least 1 bar."""
+    return max(p["supply_reference_Pa"], PA_PER_BAR)
+
+
+HYDRAULICS = Declaration(
+    element="active cylinder and supply line",
+    parameters=(
+        # active cylinder (6.25-6.27)
+        switch("active_enabled", "active cylinder and servo valve fitted"),
+        real("area_a1_m2", "A_1"),
+        real("area_a2_m2", "A_2"),
+        real("volume_a10_m3", "V_1(0)"),
+        real("volume_a20_m3", "V_2(0)"),
+        real("beta_Pa", "oil bulk modulus"),
+        real("internal_leakage_m3_s_Pa", "C_im"),
+        real("external_leakage_m3_s_Pa", "C_em"),
+        real("line_volume_m3", "supply-line volume"),
+        real("tank_Pa", "p_t"),
+    ),
+    parameter_values=hydraulics_parameters,
+    states=(
+        state("p_a1", "active chamber 1 (piston side) gauge pressure [Pa]",
+              start=lambda point: point.equilibrium.p_a1_Pa, scale=pressure_scale),
+        state("p_a2", "active chamber 2 (rod side) gauge pressure [Pa]",
+              start=lambda point: point.equilibrium.p_a2_Pa, scale=pressure_scale),
+        state("p_s", "supply-line gauge pressure [Pa]",
+              start=lambda point: point.equilibrium.supply_Pa, scale=pressure_scale),
+    ),
+    signals=(
+        real("swashplate_fraction", "pump displacement 0..1"),
+        # for the event detector (sim.events)
+        real("relief_flow_m3_s", "relief-valve flow"),
+        real("balance_valve_holding", "1 while the balance valve blocks an outflow"),
+    ),
+    channels=(("p_a1_Pa", "p_a1"), ("p_a2_Pa", "p_a2"), ("supply_pressure_Pa", "p_s"),
+              ("swashplate_fraction", "swashplate_fraction")),
+    energy_supplied=("pump", "oil_compressibility_model"),
+    energy_leaving=("valve_throttling", "balance_valve", "bypass_valve", "leakage", "relief",
+                    "supply_drain", "tank_return"),
+)

@@ -5,7 +5,8 @@ Forces are positive up (z up). The sheave equation is written in the vessel fram
 m_t (x_p'' + z_tip'') = sum of forces, (6.6) with the cylinder base moving with the vessel.
 The laws are scalar functions; :func:`cable`, :func:`sheave` and :func:`load` are the blocks
 :func:`sim.plant.evaluate` connects: they read their states and parameters by name
-(:mod:`sim.layout`) and write their state rates, energy flows and signals.
+(:mod:`sim.layout`) and write their state rates, energy flows and signals, all declared in
+:data:`MECHANICS`.
 """
 
 from __future__ import annotations
@@ -15,7 +16,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G, cable_stiffness, static_cable_force
 from sim.compiled import jit_entry, jit_inline, jit_internal
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.records import real, switch
 
 
 class Cable(NamedTuple):
@@ -201,3 +206,104 @@ def load(x: np.record, p: np.record, f_c: float, length_m: float, dx: np.record)
     dx.z_lo = v_lo
     dx.v_lo = (f_c - weight - drag) / m_load
     dx.energy_drag = drag * v_lo
+
+
+# --- declaration (sim.declaration): the sheave, the cable with the winch, the load ----------
+
+def mechanics_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float]:
+    """The sheave's, the cable's, the winch's and the load's coefficients [SI]."""
+    config, dim = point.config, point.dimensioning
+    act, fr, sim, load, cable = config.active, config.friction, config.sim, config.load, \
+        config.cable
+    f_c0 = static_cable_force(config)
+    m_t = act.moving_mass_kg
+    k_es = sim.end_stop_stiffness_N_m
+    return dict(
+        sheave_mass_kg=m_t,
+        viscous_N_s_m=dim.damping_passive_N_s_m + (dim.damping_active_N_s_m if act.enabled
+                                                   else 0.0),
+        coulomb_N=fr.coulomb_N,
+        stick_velocity_m_s=fr.stick_velocity_m_s,
+        stick_damping_N_s_m=m_t / fr.stick_time_constant_s,
+        half_stroke_m=act.stroke_m / 2.0,
+        end_stop_stiffness_N_m=k_es,
+        end_stop_damping_N_s_m=2.0 * sim.end_stop_damping_ratio * math.sqrt(k_es * m_t),
+        sheave_force_N=0.0,
+        cable_held=False,
+        load_mass_kg=load.mass_kg + load.added_mass_kg,
+        load_dry_mass_kg=load.mass_kg,
+        buoyancy_N=load.water_density_kg_m3 * load.volume_m3 * G,
+        drag_half_rho_cd_a=0.5 * load.water_density_kg_m3 * load.drag_coefficient
+        * load.projected_area_m2,
+        cable_mass_per_length_kg_m=cable.mass_per_length_kg_m,
+        cable_weight_per_length_kg_m=cable.submerged_weight_kg_m,
+        ea_N=cable.ea_N,
+        length0_m=cable.length_m,
+        winch_speed_m_s=config.winch.speed_m_s,
+        elongation0_m=f_c0 / cable_stiffness(config),
+        piston0_m=point.equilibrium.piston_m,
+        static_cable_force_N=f_c0,
+        payout_max_m=(math.inf if config.winch.stop_length_m is None
+                      else abs(config.winch.stop_length_m - cable.length_m)),
+        winch_ramp_s=config.winch.ramp_s,
+    )
+
+
+MECHANICS = Declaration(
+    element="sheave, cable, winch and load",
+    parameters=(
+        # sheave (6.6)
+        real("sheave_mass_kg", "m_t"),
+        real("viscous_N_s_m", "B = B_phc + B_ahc (6.7-6.8)"),
+        real("coulomb_N", "F_cou (section 6.3)"),
+        real("stick_velocity_m_s", "Karnopp band"),
+        real("stick_damping_N_s_m", "decay of the residual velocity in the Karnopp band"),
+        real("half_stroke_m", "end stops at +-stroke/2"),
+        real("end_stop_stiffness_N_m", "end-stop contact stiffness"),
+        real("end_stop_damping_N_s_m", "end-stop contact damping"),
+        real("sheave_force_N", "external force on the sheave, up + (linearisation input)"),
+        switch("cable_held", "the sheave sees the static cable force (linearisation)"),
+        # load (6.4-6.5) and cable (6.2-6.3)
+        real("load_mass_kg", "M_lo + A_lo (inertia without cable)"),
+        real("load_dry_mass_kg", "M_lo (weight)"),
+        real("buoyancy_N", "rho V_disp g"),
+        real("drag_half_rho_cd_a", "1/2 rho C_d A_p (6.5) [kg/m]"),
+        real("cable_mass_per_length_kg_m", "mu, lumped with the load (inertia)"),
+        real("cable_weight_per_length_kg_m", "w, the rope's true submerged weight per length "
+                                             "[kg/m]"),
+        real("ea_N", "EA"),
+        real("length0_m", "L(0)"),
+        real("winch_speed_m_s", "payout speed after the ramp"),
+        real("elongation0_m", "F_c0 / K_c(0)"),
+        real("piston0_m", "x_p(0), the reference of the cable geometry"),
+        real("static_cable_force_N", "F_c0"),
+        # winch stop (a lowering)
+        real("payout_max_m", "|payout| at which the winch stops (inf = never)"),
+        real("winch_ramp_s", "speed ramp at the start and the stop"),
+    ),
+    parameter_values=mechanics_parameters,
+    states=(
+        state("x_p", "piston position relative to the vessel [m]",
+              start=lambda point: point.equilibrium.piston_m),
+        state("v_p", "piston velocity [m/s]"),
+        state("z_lo", "load position relative to its static position at t = 0 [m]"),
+        state("v_lo", "load velocity [m/s]"),
+    ),
+    signals=(
+        real("winch_payout_m", "cable paid out since t = 0"),
+        real("cable_length_m", "L(t)"),
+        real("cable_force_N", "F_c"),
+        real("end_stop_contact", "1 while the piston is beyond a stroke limit"),
+    ),
+    channels=(
+        ("piston_position_m", "x_p"),
+        ("piston_velocity_m_s", "v_p"),
+        ("load_position_m", "z_lo"),
+        ("load_velocity_m_s", "v_lo"),
+        ("winch_payout_m", "winch_payout_m"),
+        ("cable_length_m", "cable_length_m"),
+        ("cable_force_N", "cable_force_N"),
+    ),
+    energy_supplied=("winch_work",),
+    energy_leaving=("friction_viscous", "friction_coulomb", "end_stop", "drag"),
+)

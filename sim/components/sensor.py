@@ -21,18 +21,23 @@ MRU's heave filter, plus the measurement noise.
   noise with continuous first and second derivatives (the MRU's velocity is the derivative of
   its heave). Its spectrum is that of the interpolating cubic spline of white samples,
   :func:`analysis.sensing.noise_density` (the linear design's counterpart).
+
+The sensor's data is declared in :data:`SENSOR`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from scipy.interpolate import CubicSpline
 
 from hcctrl.config import SensorConfig
+from hcctrl.controller import ControllerGains
 from sim.compiled import jit_inline, jit_internal
+from sim.declaration import Declaration, OperatingPoint, state
 from sim.excitation import (
     Kinematics,
     hermite_at,
@@ -41,6 +46,7 @@ from sim.excitation import (
     piece_index,
     spline_piece,
 )
+from sim.records import real
 
 WHOLE_STEP_TOLERANCE = 1e-9  # a delay within this many steps of a whole number is one
 SQRT2 = math.sqrt(2.0)
@@ -190,3 +196,41 @@ def measured_heave(x: np.record, p: np.record, late: Kinematics, noise: Kinemati
         dx.w_hp = 0.0
         dx.w_hp_dot = 0.0
     return z + noise[0], v + noise[1], a + noise[2]
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def sensor_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float]:
+    """The MRU's delay and heave-filter corner [SI]."""
+    sensor = point.config.sensor
+    return dict(sensor_delay_s=sensor.delay_s,
+                highpass_omega_rad_s=(0.0 if sensor.highpass_period_s is None
+                                      else 2.0 * math.pi / sensor.highpass_period_s))
+
+
+def _filter_moves(p: np.void) -> bool:
+    return p["highpass_omega_rad_s"] > 0.0
+
+
+def _filter_scale(power: int) -> Callable[[np.void], float]:
+    """w ~ z / w_c^2 and w' ~ z / w_c for a 1 m heave (1 without the filter)."""
+    def scale(p: np.void) -> float:
+        omega_c = p["highpass_omega_rad_s"]
+        return 1.0 / omega_c ** power if omega_c > 0.0 else 1.0
+    return scale
+
+
+SENSOR = Declaration(
+    element="motion sensor",
+    parameters=(
+        real("sensor_delay_s", "tau of the motion sensor"),
+        real("highpass_omega_rad_s", "heave-filter corner w_c, 0 = no filter"),
+    ),
+    parameter_values=sensor_parameters,
+    states=(
+        state("w_hp", "heave-filter state w [m s^2] (constant 0 without the filter)",
+              scale=_filter_scale(2), moves=_filter_moves),
+        state("w_hp_dot", "heave-filter state w' [m s] (constant 0 without the filter)",
+              scale=_filter_scale(1), moves=_filter_moves),
+    ),
+)

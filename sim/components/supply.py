@@ -10,16 +10,21 @@ it rises with a first-order opening time once tripped and never closes again, wh
 the trip. Without a passive cylinder no fallback is fitted: the active cylinder carries the
 load, and only a balance valve can hold it (fig. 6.26).
 
-:func:`supply` and :func:`fault_reaction` are the supply's blocks in :func:`sim.plant.evaluate`.
+:func:`supply` and :func:`fault_reaction` are the supply's blocks in :func:`sim.plant.evaluate`;
+their data is declared in :data:`SUPPLY`.
 """
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
 
+from hcctrl.controller import ControllerGains
 from sim.compiled import jit_inline, jit_internal
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.records import real, switch
 
 
 class SupplyFlows(NamedTuple):
@@ -80,3 +85,47 @@ def fault_reaction(x: np.record, p: np.record, dx: np.record) -> float:
                                                    p.monitor_trip_Pa, bypass)
     dx.bypass_opening = bypass_opening_rate(tripped, bypass, p.bypass_opening_time_s)
     return bypass
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def supply_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float | bool]:
+    """The pump's swashplate loop, the relief valve, the loss of supply and the fault
+    reaction [SI]."""
+    config = point.config
+    sup = config.supply
+    pump_max = sup.pump_flow_ratio * point.dimensioning.q_max_m3_s
+    line_beta_over_v = sup.oil_bulk_modulus_Pa / sup.line_volume_m3
+    return dict(
+        supply_reference_Pa=sup.pressure_Pa,
+        pump_flow_max_m3_s=pump_max,
+        swashplate_gain_per_Pa=sup.swashplate_gain_per_Pa,
+        relief_Pa=sup.relief_pressure_Pa,
+        relief_gain_m3_s_Pa=pump_max / sup.relief_overpressure_Pa,
+        loss_time_s=math.inf if sup.loss_time_s is None else sup.loss_time_s,
+        drain_gain_m3_s_Pa=1.0 / (line_beta_over_v * sup.loss_drain_time_s),
+        fallback_fitted=config.passive.enabled,
+        monitor_trip_Pa=sup.monitor_trip_ratio * sup.pressure_Pa,
+        bypass_opening_time_s=sup.bypass_opening_time_s,
+    )
+
+
+SUPPLY = Declaration(
+    element="supply and fault reaction",
+    parameters=(
+        # supply (section 6.9)
+        real("supply_reference_Pa", "p_s reference of the swashplate loop"),
+        real("pump_flow_max_m3_s", "full-displacement pump flow"),
+        real("swashplate_gain_per_Pa", "P gain of the swashplate loop"),
+        real("relief_Pa", "relief crack pressure"),
+        real("relief_gain_m3_s_Pa", "relief flow per overpressure"),
+        real("loss_time_s", "supply lost at this time [s] (inf = never)"),
+        real("drain_gain_m3_s_Pa", "drain of the line after a loss"),
+        # fault reaction: supply monitor and fallback bypass (section 6.8.2)
+        switch("fallback_fitted", "fallback to passive fitted (with the passive cylinder)"),
+        real("monitor_trip_Pa", "the supply monitor trips below this p_s"),
+        real("bypass_opening_time_s", "first-order opening time of the bypass"),
+    ),
+    parameter_values=supply_parameters,
+    states=(state("bypass_opening", "opening of the fallback bypass valve, 0..1"),),
+)

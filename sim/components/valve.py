@@ -10,7 +10,7 @@ infinitely stiff there) and differs from (6.18) by less than 0.01 % above 10 dp_
 
 :func:`spool` (the spool position the flow sees) and :func:`port_flows` (the flows through the
 metering edges, the balance valve and the fallback bypass) are the valve's blocks in
-:func:`sim.plant.evaluate`.
+:func:`sim.plant.evaluate`; the valve's data is declared in :data:`VALVE`.
 """
 
 from __future__ import annotations
@@ -20,7 +20,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from hcctrl.config import Config
+from hcctrl.controller import ControllerGains
+from hcctrl.dimensioning import G, dimension, static_cable_force
 from sim.compiled import jit_entry, jit_inline, jit_internal
+from sim.declaration import Declaration, OperatingPoint, state
+from sim.records import real, switch
 
 
 class PortFlows(NamedTuple):
@@ -160,3 +165,74 @@ def port_flows(p: np.record, x_v: float, bypass_opening: float, p_s: float, p_a1
         bypass_W=(p_t - p_a1) * q_b1 + (p_t - p_a2) * q_b2,
         holding=holding,
     )
+
+
+# --- declaration (sim.declaration) -------------------------------------------------------------
+
+def orifice_gain(config: Config) -> float:
+    """C_d b sqrt(2/rho): per-port orifice q = C_d b x_v sqrt(2 dp / rho), (6.18) and (6.22)."""
+    dim = dimension(config)
+    return (config.valve.discharge_coefficient * dim.flow_area_coefficient_m
+            * math.sqrt(2.0 / config.supply.oil_density_kg_m3))
+
+
+def valve_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[str, float | bool]:
+    """The servo valve's orifices and spool, the balance valve and the bypass [SI]."""
+    config, dim = point.config, point.dimensioning
+    valve, sim = config.valve, config.sim
+    # load-induced pressure in chamber 1, which the balance valve holds
+    holding_pressure = ((2.0 * static_cable_force(config) + config.active.moving_mass_kg * G)
+                        / dim.piston_area_m2)
+    return dict(
+        orifice_gain=orifice_gain(config),
+        spool_max_m=valve.spool_max_m,
+        orifice_transition_Pa=sim.orifice_transition_Pa,
+        balance_enabled=config.balance_valve.enabled,
+        balance_crack_Pa=config.balance_valve.crack_ratio * holding_pressure,
+        bypass_gain=dim.q_max_m3_s / orifice_shape(config.supply.bypass_pressure_drop_Pa,
+                                                   sim.orifice_transition_Pa),
+        spool_omega_rad_s=(0.0 if valve.spool_frequency_hz is None
+                           else 2.0 * math.pi * valve.spool_frequency_hz),
+        spool_damping_ratio=valve.spool_damping_ratio,
+    )
+
+
+def _spool_scale(p: np.void) -> float:
+    return p["spool_max_m"]
+
+
+def _spool_moves(p: np.void) -> bool:
+    return p["spool_omega_rad_s"] > 0.0
+
+
+VALVE = Declaration(
+    element="servo valve, balance valve and bypass",
+    parameters=(
+        # servo valve (6.18)
+        real("orifice_gain", "C_d b sqrt(2/rho): q = gain x_v sqrt(dp) [m^2/s / sqrt(Pa) per m]"),
+        real("spool_max_m", "x_v,max"),
+        real("orifice_transition_Pa", "laminar-turbulent transition dp_tr of the orifices"),
+        # balance valve (section 6.8.2)
+        switch("balance_enabled", "balance valve fitted"),
+        real("balance_crack_Pa", "crack pressure over the holding pressure"),
+        # the fault reaction's bypass (section 6.8.2)
+        real("bypass_gain", "fully open bypass: q = gain shape(dp), (6.18) form"),
+        # spool dynamics
+        real("spool_omega_rad_s", "w_s, 0 = instantaneous spool"),
+        real("spool_damping_ratio", "zeta_s"),
+    ),
+    parameter_values=valve_parameters,
+    states=(
+        state("x_v", "position of the dynamic spool [m] (constant without spool dynamics)",
+              start=lambda point: point.equilibrium.spool_m, scale=_spool_scale,
+              moves=_spool_moves),
+        state("v_v", "velocity of the dynamic spool [m/s]", scale=_spool_scale,
+              moves=_spool_moves),
+    ),
+    signals=(
+        real("spool_position_m", "x_v as the flow sees it (0 without an active cylinder)"),
+        # for the event detector (sim.events)
+        real("spool_saturated", "1 while the spool or its command is at x_v,max"),
+    ),
+    channels=(("spool_position_m", "spool_position_m"),),
+)
