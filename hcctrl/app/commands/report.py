@@ -58,12 +58,7 @@ def input_files(config: Config) -> list[Path]:
 
 
 def run(args: argparse.Namespace, config: Config) -> int:
-    from hcctrl.app.report.execution import WorkerPool
-    from hcctrl.app.report.output import staged_folder
-    from hcctrl.app.report.progress import Progress
-    from hcctrl.app.sweep import load_sweep
-    from hcctrl.jsonout import dumps
-    from sim.run import check_run_size
+    from hcctrl.app.report.execution import WorkerPool  # the standard library only
 
     if args.workers < 1:
         raise ConfigError("--workers", args.workers, "expected an integer >= 1")
@@ -71,16 +66,35 @@ def run(args: argparse.Namespace, config: Config) -> int:
         raise ConfigError("--hindcast", args.hindcast, "needs --sweep DIR (its operation limit)")
     if args.alpha and not args.hindcast:
         raise ConfigError("--alpha", args.alpha, "needs --hindcast FILE")
-    out = Path(args.out)
     started = time.perf_counter()
-    sweep = (args.sweep, load_sweep(args.sweep)) if args.sweep else None
+    # Started first: the workers import the numerical stack while this process checks the
+    # input and imports it too. Ended before the staging folder is removed (inner ``with``),
+    # or, when a check below refuses the input, here.
+    pool = WorkerPool(args.workers) if args.workers > 1 else None
+    with pool or contextlib.nullcontext():
+        return _report(args, config, pool, started)
+
+
+def _report(args: argparse.Namespace, config: Config, pool, started: float) -> int:
+    from hcctrl.app.report.output import staged_folder
+    from hcctrl.app.report.progress import Progress
+    from hcctrl.jsonout import dumps
+    from sim.run import check_run_size
+
+    out = Path(args.out)
+    if args.sweep:
+        from hcctrl.app.sweep import load_sweep
+
+        sweep = (args.sweep, load_sweep(args.sweep))
+    else:
+        sweep = None
     weather = _weather(args, config, sweep[1]) if args.hindcast else None
     check_run_size(config)  # a run too long or too large fails now, not after the design
     # fails before any computing if out is not writable or holds anything but a report
     inputs = [*input_files(config), *(Path(p) for p in (args.hindcast, args.alpha) if p)]
     with staged_folder(out, inputs) as stage, contextlib.ExitStack() as workers:
-        # the workers import the numerical stack while this process does (started first)
-        pool = (workers.enter_context(WorkerPool(args.workers)) if args.workers > 1 else None)
+        if pool is not None:
+            workers.enter_context(pool)
         import matplotlib
 
         matplotlib.use("Agg")

@@ -30,7 +30,7 @@ from analysis.plots import FIGURES as DESIGN_FIGURES
 from analysis.plots import tension_schedule_plot
 from analysis.robust import robust_design
 from analysis.servo import linearize_servo
-from analysis.tension_feedback import TensionSchedule, tension_gain_schedule
+from analysis.tension_feedback import SCHEDULE_LENGTHS_M, TensionSchedule, tension_gain_schedule
 from hcctrl.app.linearization_check import (
     LinearizationCheck,
     linearization_check,
@@ -99,9 +99,14 @@ STEP_ROBUST = "robustness over the parameter uncertainty"
 STEP_SENSING = "sensing and valve: delay, feedforward, compensation, spool"
 STEP_SWEEP = "operability map of the sweep"
 STEP_WEATHER = "weather windows at the hindcast's site"
-# Relative compute times (a 600 s verification run with its figures = 1): the order of work
-COST_SCHEDULE, COST_ROBUST, COST_LOWERING = 3.0, 3.0, 4.0
-COST_FIGURE, COST_LINEAR, COST_BARE_RUN = 0.3, 0.5, 0.4
+# Relative compute times, for the order of the work: CPU time over that of a 600 s verification
+# run with its figures (3.6 s), measured task by task on the baseline (one process, warm cache)
+COST_PLANT, COST_DESIGN, COST_PREDICTIONS, COST_SCHEDULE = 0.15, 0.2, 0.05, 0.5
+COST_SEA, COST_LINEARIZATION, COST_DRIFT, COST_SPOOL = 0.25, 0.45, 0.5, 0.8
+COST_ROBUST, COST_LOWERING, COST_BARE_RUN, COST_SHARED_RUN = 1.0, 1.2, 0.13, 0.05
+COST_FIGURE = 0.2  # a figure of one axes (the lowering's, the robust margins')
+DESIGN_FIGURE_COSTS = {"bode": 0.6, "nyquist": 0.15, "rlocus": 0.2, "resonance": 0.25,
+                       "tension_schedule": 0.4}  # the Bode plots' log axes cost most
 
 DESIGN_FIGURE_CAPTIONS = {
     "bode": "Bode diagram: servo (6.33) and P loop with margins (fig. 6.8)",
@@ -206,18 +211,18 @@ def report_tasks(config: Config, figs: FigureFolder,
         The sweep's weather windows at a hindcast's site: the weather-window section.
     """
     tasks = [
-        Task(PLANT, STEP_PLANT, warm_up, cost=COST_BARE_RUN),
-        Task(DESIGN, STEP_DESIGN, linear_design, (config,), cost=COST_LINEAR),
+        Task(PLANT, STEP_PLANT, warm_up, cost=COST_PLANT),
+        Task(DESIGN, STEP_DESIGN, linear_design, (config,), cost=COST_DESIGN),
         Task(SCHEDULE, STEP_DESIGN, configured_schedule, (config,), cost=COST_SCHEDULE),
         Task(PREDICTIONS, STEP_DESIGN, configured_run_predictions, (config,), (DESIGN,),
-             cost=COST_LINEAR),
-        Task(SEA, STEP_SEA, sea_study, (config, figs), cost=COST_LINEAR),
+             cost=COST_PREDICTIONS),
+        Task(SEA, STEP_SEA, sea_study, (config, figs), cost=COST_SEA),
         *[Task(f"figure:{name}", STEP_FIGURES, design_figure, (figs, name), (DESIGN,),
-               cost=COST_FIGURE) for name in DESIGN_FIGURE_CAPTIONS],
+               cost=DESIGN_FIGURE_COSTS[name]) for name in DESIGN_FIGURE_CAPTIONS],
         Task("figure:tension_schedule", STEP_FIGURES, schedule_figure, (figs,), (SCHEDULE,),
-             cost=COST_FIGURE),
+             cost=DESIGN_FIGURE_COSTS["tension_schedule"]),
         Task(LINEARIZATION, STEP_LINEARIZATION, linearization_study, (config, figs),
-             after=(PLANT,), cost=COST_LINEAR),
+             after=(PLANT,), cost=COST_LINEARIZATION),
     ]
     # the verification runs; which of them a sensing cell can take instead of a run of its own
     runs_of: dict[Config, str] = {}
@@ -237,7 +242,8 @@ def report_tasks(config: Config, figs: FigureFolder,
                        scheduled_tension_run, (config, length), (SCHEDULE,), after=(PLANT,),
                        cost=COST_BARE_RUN) for length in THESIS_SCHEDULED_LENGTHS_M]
         tasks.append(Task(EXACT_SCHEDULE, STEP_THESIS, thesis_exact_schedule, (config,),
-                          cost=COST_SCHEDULE / 3))
+                          cost=COST_SCHEDULE * len(THESIS_TENSION_LENGTHS_M)
+                          / len(SCHEDULE_LENGTHS_M)))
         tasks += [Task(f"run:thesis_exact_tension_{int(length)}m", STEP_THESIS,
                        exact_tension_run, (config, length), (EXACT_SCHEDULE,), after=(PLANT,),
                        cost=COST_BARE_RUN) for length in THESIS_TENSION_LENGTHS_M]
@@ -245,9 +251,9 @@ def report_tasks(config: Config, figs: FigureFolder,
     tasks += [Task(key, STEP_LOWERING, lowering_run, (config, mode), (SCHEDULE,), after=(PLANT,),
                    cost=COST_LOWERING) for key, mode in zip(lowering, LOWERING_MODES)]
     tasks += [Task(f"figure:{name}", STEP_LOWERING, lowering_figure, (figs, name),
-                   tuple(lowering), cost=2 * COST_FIGURE) for name in LOWERING_FIGURES]
+                   tuple(lowering), cost=COST_FIGURE) for name in LOWERING_FIGURES]
     tasks.append(Task(DRIFT, STEP_DRIFT, drift_study, (config, figs), after=(PLANT,),
-                      cost=COST_LINEAR + COST_BARE_RUN))
+                      cost=COST_DRIFT))
     tasks.append(Task(ROBUST, STEP_ROBUST, robust_design, (config,), cost=COST_ROBUST))
     tasks += [Task(f"robust_run:{name}", STEP_ROBUST, worst_case_run, (config, name), (ROBUST,),
                    after=(PLANT,), cost=COST_BARE_RUN) for name in ROBUST_DESIGNS]
@@ -257,8 +263,8 @@ def report_tasks(config: Config, figs: FigureFolder,
         same = runs_of.get(cell.config)
         tasks.append(Task(f"sensing:{i}", STEP_SENSING, sensing_cell, (cell.config,),
                           () if same is None else (same,), after=(PLANT,) if same is None else (),
-                          cost=COST_BARE_RUN if same is None else 0.1))
-    tasks.append(Task(SPOOL, STEP_SENSING, spool_loop, (config, figs), cost=COST_FIGURE))
+                          cost=COST_BARE_RUN if same is None else COST_SHARED_RUN))
+    tasks.append(Task(SPOOL, STEP_SENSING, spool_loop, (config, figs), cost=COST_SPOOL))
     if sweep is not None:  # with a run of its own (the passive system alone)
         tasks.append(Task(SWEEP, STEP_SWEEP, sweep_study, (sweep[1], sweep[0], figs, config),
                           ("run:irregular_p", "run:irregular_tension"), after=(PLANT,),

@@ -44,11 +44,12 @@ import traceback
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from multiprocessing.reduction import ForkingPickler
-from typing import Any, Callable, Iterable, Mapping, Sequence
-
-import control as ct
+from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 
 from hcctrl.app.report.progress import Progress
+
+if TYPE_CHECKING:
+    import control as ct
 
 
 def _state_space(sys: ct.StateSpace) -> tuple[Callable[..., ct.StateSpace], tuple]:
@@ -57,7 +58,20 @@ def _state_space(sys: ct.StateSpace) -> tuple[Callable[..., ct.StateSpace], tupl
 
 
 def _rebuild_state_space(a, b, c, d, dt, name, inputs, outputs, states) -> ct.StateSpace:
+    import control as ct
+
     return ct.ss(a, b, c, d, dt, name=name, inputs=inputs, outputs=outputs, states=states)
+
+
+def _register_reducers() -> None:
+    """Teach the pipes' pickler python-control's StateSpace, which keeps two lambdas and
+    cannot be pickled (python-control#1162): between the report's processes it travels as its
+    matrices and signal names. Called where the numerical stack is loaded anyway (a worker
+    after its preload, this process when it runs the tasks), so that importing this module and
+    starting a pool import nothing of it."""
+    import control as ct
+
+    ForkingPickler.register(ct.StateSpace, _state_space)
 
 
 ONE_THREAD = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
@@ -65,10 +79,6 @@ ONE_THREAD = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
 """Environment of the workers where the user has not set these (read when a library loads)."""
 PRELOAD = ("hcctrl.app.report.assemble",)
 """What a report worker imports when it starts: the report's tasks and the numerical stack."""
-
-# python-control's StateSpace keeps two lambdas and cannot be pickled (python-control#1162):
-# between the report's processes it travels as its matrices and signal names
-ForkingPickler.register(ct.StateSpace, _state_space)
 
 
 @dataclass(frozen=True)
@@ -220,6 +230,7 @@ def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
     matplotlib.use("Agg")
     for name in preload:  # import the numerical stack while the parent plans
         importlib.import_module(name)
+    _register_reducers()
     while True:
         job = conn.recv()
         if job is None:
@@ -286,8 +297,8 @@ class WorkerPool:
         self._starter.start()
 
     def _start(self, workers: int, preload: tuple[str, ...]) -> None:
-        # set while the workers start, which copy the environment; this process has loaded its
-        # libraries already
+        # set while the workers start, which copy the environment (whether this process's own
+        # libraries, loading meanwhile, see them does not matter: its computing is the workers')
         unset = [name for name in ONE_THREAD if name not in os.environ]
         os.environ.update({name: ONE_THREAD[name] for name in unset})
         try:
@@ -348,6 +359,7 @@ class WorkerPool:
 
     def run(self, schedule: _Schedule) -> None:
         """Run the schedule's tasks to the end, one per worker at a time."""
+        _register_reducers()
         workers = self.started()
         while not schedule.done:
             for w in workers:

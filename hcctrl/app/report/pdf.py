@@ -2,11 +2,15 @@
 
 reportlab's platypus lays out flowing text, tables and figures over pages; the DejaVu Sans
 font that matplotlib ships is embedded so that the thesis's Greek symbols (ω, ζ, β) print.
+A figure's PNG goes into the PDF as it is (:class:`_PngImage`): reportlab would decode every
+PNG and deflate its pixels again, half the PDF's time.
 """
 
 from __future__ import annotations
 
 import contextlib
+import struct
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
 from xml.sax.saxutils import escape
@@ -18,10 +22,10 @@ from reportlab.lib import colors
 from reportlab.lib.pagesizes import A4
 from reportlab.lib.styles import ParagraphStyle, getSampleStyleSheet
 from reportlab.lib.units import mm
-from reportlab.lib.utils import ImageReader
-from reportlab.pdfbase import pdfmetrics
+from reportlab.pdfbase import pdfdoc, pdfmetrics
 from reportlab.pdfbase.ttfonts import TTFont
-from reportlab.platypus import Image, KeepTogether, PageBreak, SimpleDocTemplate, Spacer, TableStyle
+from reportlab.pdfgen import canvas as rl_canvas
+from reportlab.platypus import Flowable, KeepTogether, PageBreak, SimpleDocTemplate, Spacer, TableStyle
 from reportlab.platypus import Paragraph as RLParagraph
 from reportlab.platypus import Table as RLTable
 
@@ -125,13 +129,105 @@ def _table(t: Table, st: dict[str, ParagraphStyle], width: float) -> list:
     return out
 
 
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+_PNG_COLOURS = {0: 1, 2: 3}  # PNG colour type -> samples per pixel (grey, RGB)
+
+
+@dataclass(frozen=True)
+class _Png:
+    """A PNG's size and its compressed pixel rows (the IDAT chunks' data, joined)."""
+
+    width: int
+    height: int
+    colours: int
+    rows: bytes | None  # None: not a PNG the PDF takes as it is (palette, alpha, interlace)
+
+
+def _read_png(path: Path) -> _Png:
+    data = path.read_bytes()
+    if not data.startswith(PNG_SIGNATURE):
+        raise ValueError(f"{path} is not a PNG file")
+    pos, idat, header = len(PNG_SIGNATURE), [], None
+    while pos + 8 <= len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        chunk = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", chunk)
+        elif kind == b"IDAT":
+            idat.append(chunk)
+        elif kind == b"IEND":
+            break
+        pos += 12 + length  # length, type, data, CRC
+    if header is None:
+        raise ValueError(f"{path} has no PNG header")
+    width, height, depth, colour_type, _, _, interlace = header
+    plain = depth == 8 and colour_type in _PNG_COLOURS and interlace == 0
+    return _Png(width, height, _PNG_COLOURS.get(colour_type, 0),
+                b"".join(idat) if plain else None)
+
+
+class _PngXObject(pdfdoc.PDFImageXObject):
+    """A PDF image whose stream is a PNG's compressed rows: FlateDecode with the PNG
+    predictors (PDF 32000-1:2008, 7.4.4.4, ``/Predictor 15``) gives back its pixels."""
+
+    def __init__(self, name: str, png: _Png) -> None:
+        super().__init__(name)
+        self.width, self.height, self.bitsPerComponent = png.width, png.height, 8
+        self.colorSpace = "DeviceRGB" if png.colours == 3 else "DeviceGray"
+        self.colours = png.colours
+        self.streamContent = png.rows
+        self.mask = None
+
+    def format(self, document) -> bytes:
+        stream = pdfdoc.PDFStream(content=self.streamContent)
+        stream.dictionary.dict.update({
+            "Type": pdfdoc.PDFName("XObject"), "Subtype": pdfdoc.PDFName("Image"),
+            "Width": self.width, "Height": self.height, "BitsPerComponent": 8,
+            "ColorSpace": pdfdoc.PDFName(self.colorSpace),
+            "Filter": pdfdoc.PDFArray([pdfdoc.PDFName("FlateDecode")]),
+            "DecodeParms": pdfdoc.PDFArray([pdfdoc.PDFDictionary({
+                "Predictor": 15, "Colors": self.colours, "BitsPerComponent": 8,
+                "Columns": self.width})]),
+            "Length": len(self.streamContent)})
+        return stream.format(document)
+
+
+class _PngImage(Flowable):
+    """A figure's PNG drawn at ``width`` x ``height`` [pt], embedded as it is.
+
+    It is drawn with ``canvas.drawImage(path)``, which takes the image already registered
+    under its name when there is one: the PNG's own XObject (:class:`_PngXObject`) is
+    registered first, where reportlab's internals are as this was written for (4.x, 5.x), and
+    a PNG that PDF cannot take as it is (palette, alpha channel, interlaced) is left to
+    reportlab.
+    """
+
+    def __init__(self, path: Path, png: _Png, width: float, height: float) -> None:
+        super().__init__()
+        self.path, self.png, self.width, self.height = str(path), png, width, height
+        self.hAlign = "CENTER"  # as reportlab's Image
+
+    def wrap(self, available_width: float, available_height: float) -> tuple[float, float]:
+        return self.width, self.height
+
+    def draw(self) -> None:
+        doc = getattr(self.canv, "_doc", None)
+        digest = getattr(rl_canvas, "_digester", None)
+        if self.png.rows is not None and doc is not None and digest is not None:
+            name = digest(f"{self.path}{None}".encode())  # drawImage's name for a file
+            if doc.idToObject.get(doc.getXObjectName(name)) is None:
+                image = _PngXObject(name, self.png)
+                doc.addForm(name, image)
+        self.canv.drawImage(self.path, 0, 0, self.width, self.height, mask=None)
+
+
 def _figure(f: Figure, st: dict[str, ParagraphStyle], width: float) -> list:
-    w_px, h_px = ImageReader(str(f.path)).getSize()
+    png = _read_png(Path(f.path))
     w = min(width, 170 * mm)
-    h = w * h_px / w_px
+    h = w * png.height / png.width
     if h > 200 * mm:
-        h, w = 200 * mm, 200 * mm * w_px / h_px
-    return [KeepTogether([Image(str(f.path), width=w, height=h),
+        h, w = 200 * mm, 200 * mm * png.width / png.height
+    return [KeepTogether([_PngImage(Path(f.path), png, w, h),
                           RLParagraph(escape(f.caption), st["caption"])]), Spacer(1, 4 * mm)]
 
 
