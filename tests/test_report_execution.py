@@ -179,7 +179,7 @@ import sys, time
 from hcctrl.app.report.execution import Task, WorkerPool, execute
 from hcctrl.app.report.progress import Progress
 import test_report_execution as t
-with WorkerPool(1) as pool:
+with WorkerPool(1, preload=()) as pool:  # the tasks below need none of the numerical stack
     print(execute([Task("pid", "pid", t.pid)], Progress(1, quiet=True), pool)["pid"], flush=True)
     execute([Task("nap", "nap", t.nap, (600.0,))], Progress(1, quiet=True), pool)
 """

@@ -30,6 +30,15 @@ def _sweep(out: Path, *extra: str) -> int:
     return main(["sweep", *GRID, "--out", str(out), *extra])
 
 
+@pytest.fixture(scope="module")
+def serial_sweep(tmp_path_factory) -> Path:
+    """The folder of the :data:`GRID` sweep run serially (``--workers 1``), computed once for
+    the tests that compare with it or read it (they must not change it)."""
+    out = tmp_path_factory.mktemp("serial-sweep") / "sweep"
+    assert _sweep(out, "--workers", "1") == 0
+    return out
+
+
 # --- grid arguments -----------------------------------------------------------------------
 
 
@@ -155,8 +164,8 @@ def test_a_sweep_cell_equals_hcctrl_simulate_of_the_same_cell(tmp_path, capsys):
 # --- resume, failures ------------------------------------------------------------------------
 
 
-def test_resume_after_an_interruption_gives_the_same_results(tmp_path, monkeypatch, capsys):
-    assert _sweep(tmp_path / "whole", "--workers", "1") == 0
+def test_resume_after_an_interruption_gives_the_same_results(tmp_path, monkeypatch, capsys,
+                                                             serial_sweep):
     real = executor.run_cell
     calls = []
 
@@ -177,7 +186,7 @@ def test_resume_after_an_interruption_gives_the_same_results(tmp_path, monkeypat
     assert main(["sweep", "--resume", "--workers", "1", "--out", str(part)]) == 0
     assert len(calls) == 2  # only the two unfinished cells ran
     for name in ("sweep.json", "cells.csv"):
-        assert (part / name).read_bytes() == (tmp_path / "whole" / name).read_bytes()
+        assert (part / name).read_bytes() == (serial_sweep / name).read_bytes()
     assert _sweep(part, "--workers", "1") == 0 and len(calls) == 2  # nothing left to run
     capsys.readouterr()
     assert main(["sweep", "--hs", "1,2", "--tp", "6", "--out", str(part)]) == 2  # another grid
@@ -215,23 +224,23 @@ def test_a_killed_sweep_process_resumes_to_the_same_results(tmp_path):
         assert (part / name).read_bytes() == (tmp_path / "whole" / name).read_bytes()
 
 
-def test_a_store_written_before_the_daf_was_kept_is_read_and_resumed(tmp_path, capsys):
+def test_a_store_written_before_the_daf_was_kept_is_read_and_resumed(tmp_path, capsys,
+                                                                     serial_sweep):
     """A resumed sweep reads the cells.jsonl of an older version (no
     ``dynamic_amplification_factor``: derived from the forces, in its column) into the same
     results; a complete line that is no cell record is refused naming the file and line."""
-    assert _sweep(tmp_path / "new", "--workers", "1") == 0
-    store = tmp_path / "new" / "cells.jsonl"
+    store = serial_sweep / "cells.jsonl"
     lines = [json.loads(line) for line in store.read_text().splitlines()]
     for rec in lines:
         del rec["dynamic_amplification_factor"]
     old = tmp_path / "old"
     old.mkdir()
     for name in ("manifest.json", "config.toml"):
-        (old / name).write_bytes((tmp_path / "new" / name).read_bytes())
+        (old / name).write_bytes((serial_sweep / name).read_bytes())
     (old / "cells.jsonl").write_text("".join(json.dumps(r) + "\n" for r in lines))
     assert main(["sweep", "--resume", "--workers", "1", "--out", str(old)]) == 0
     for name in ("sweep.json", "cells.csv"):
-        assert (old / name).read_bytes() == (tmp_path / "new" / name).read_bytes()
+        assert (old / name).read_bytes() == (serial_sweep / name).read_bytes()
     with (old / "cells.jsonl").open("a") as fh:
         fh.write('{"hs_m": 3.0}\n')
     capsys.readouterr()
@@ -264,23 +273,23 @@ def test_a_cell_that_raises_is_recorded_failed_and_the_sweep_goes_on(tmp_path, m
 # --- parallel and distributed execution ----------------------------------------------------
 
 
-def test_two_local_workers_give_the_serial_results(tmp_path):
-    assert _sweep(tmp_path / "serial", "--workers", "1") == 0
+def test_two_local_workers_give_the_serial_results(tmp_path, serial_sweep):
     assert _sweep(tmp_path / "pool", "--workers", "2") == 0
-    assert ((tmp_path / "pool" / "sweep.json").read_bytes()
-            == (tmp_path / "serial" / "sweep.json").read_bytes())
+    assert (tmp_path / "pool" / "sweep.json").read_bytes() == (serial_sweep / "sweep.json").read_bytes()
 
 
-def test_the_dask_sweep_equals_the_local_sweep(tmp_path):
+@pytest.mark.slow
+def test_the_dask_sweep_equals_the_local_sweep(tmp_path, serial_sweep):
+    """Slow: a local Dask cluster starts two worker processes that each import the numerical
+    stack and load the plant (about 15 s on 2 cores, whatever the grid); the local pool's test
+    above covers the parallel path in the default suite."""
     distributed = pytest.importorskip(
         "distributed", reason='the Dask extra is not installed (pip install -e ".[distributed]")')
-    assert _sweep(tmp_path / "local", "--workers", "1") == 0
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   host="127.0.0.1", dashboard_address=None) as cluster:
         assert len(cluster.workers) == 2
         assert _sweep(tmp_path / "dask", "--scheduler", cluster.scheduler_address) == 0
-    assert ((tmp_path / "dask" / "sweep.json").read_bytes()
-            == (tmp_path / "local" / "sweep.json").read_bytes())
+    assert (tmp_path / "dask" / "sweep.json").read_bytes() == (serial_sweep / "sweep.json").read_bytes()
 
 
 # --- operability map and weather window ------------------------------------------------------
