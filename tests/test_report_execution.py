@@ -209,3 +209,39 @@ def test_a_worker_ends_when_the_report_is_killed():
     while _running(worker) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not _running(worker)
+
+
+_ABANDONED = """
+import os, sys, threading, time
+from pathlib import Path
+from hcctrl.app.report.execution import WorkerPool
+gate = Path(sys.argv[1])
+pool = WorkerPool(2, preload=("gated_preload",))
+time.sleep(0.5)  # the fork server is importing the preload, which waits for the gate
+pool.terminate()
+print("terminated", "open" if gate.exists() else "closed", flush=True)
+gate.write_text("open")
+pool._starter.join(60)
+print("starter", "ended" if not pool._starter.is_alive() else "running", len(pool.workers),
+      flush=True)
+"""
+_GATED_PRELOAD = """
+import time
+from pathlib import Path
+while not Path(GATE).exists():
+    time.sleep(0.02)
+"""
+
+
+def test_a_pool_abandoned_while_it_starts_is_not_waited_for(tmp_path):
+    """The report starts its pool before it checks its input: refused input ends the command
+    at once, not after the fork server's import of the numerical stack (here a preload that
+    waits for a gate file); the workers that start later end at once, none kept."""
+    gate = tmp_path / "gate"
+    (tmp_path / "gated_preload.py").write_text(f"GATE = {str(gate)!r}\n" + _GATED_PRELOAD)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(tmp_path), os.path.dirname(os.path.dirname(__file__))])}
+    done = subprocess.run([sys.executable, "-c", _ABANDONED, str(gate)], env=env,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split("\n")[:2] == ["terminated closed", "starter ended 0"], done.stdout

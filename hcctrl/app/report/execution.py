@@ -290,6 +290,8 @@ class WorkerPool:
             raise ValueError(f"a worker pool needs at least one worker, not {workers}")
         self.workers: list[_Worker] = []
         self._start_error: BaseException | None = None
+        self._lock = threading.Lock()  # between the starter and terminate()
+        self._abandoned = False  # terminate() was called: a worker started now ends at once
         # A fork server answers only once it has imported the preload: start the workers
         # from a thread, so that this process imports its own modules meanwhile.
         self._starter = threading.Thread(target=self._start, args=(workers, tuple(preload)),
@@ -309,7 +311,12 @@ class WorkerPool:
                                           name="hcctrl-report-worker", daemon=True)
                 process.start()
                 child.close()
-                self.workers.append(_Worker(process, parent))
+                with self._lock:
+                    if self._abandoned:  # no task was sent to it: nothing to wait for
+                        process.terminate()
+                        process.join()
+                        return
+                    self.workers.append(_Worker(process, parent))
         except BaseException as exc:  # noqa: BLE001 - raised in this process's thread
             self._start_error = exc
         finally:
@@ -350,8 +357,13 @@ class WorkerPool:
             w.process.join()
 
     def terminate(self) -> None:
-        """End the workers now (SIGTERM) and wait until they have."""
-        self._starter.join()
+        """End the workers now (SIGTERM) and wait until they have.
+
+        A pool still starting (its fork server importing the preload: the command refused
+        its input meanwhile) is not waited for: its workers have had no task, and each ends
+        as it starts."""
+        with self._lock:
+            self._abandoned = True
         for w in self.workers:
             w.process.terminate()
         for w in self.workers:
