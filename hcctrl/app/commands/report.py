@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 from hcctrl.errors import ConfigError
 
 if TYPE_CHECKING:
+    from hcctrl.app.report.execution import WorkerPool
     from hcctrl.config import Config
 
 HELP = ("the design report: linear design, nonlinear verification, prediction vs verification "
@@ -75,7 +76,10 @@ def run(args: argparse.Namespace, config: Config) -> int:
         return _report(args, config, pool, started)
 
 
-def _report(args: argparse.Namespace, config: Config, pool, started: float) -> int:
+def _report(args: argparse.Namespace, config: Config, pool: WorkerPool | None,
+            started: float) -> int:
+    """The report of ``config`` on ``pool`` (None: in this process), ``started`` the
+    command's start (``time.perf_counter``)."""
     from hcctrl.app.report.output import staged_folder
     from hcctrl.app.report.progress import Progress
     from hcctrl.jsonout import dumps
