@@ -278,6 +278,19 @@ def test_two_local_workers_give_the_serial_results(tmp_path, serial_sweep):
     assert (tmp_path / "pool" / "sweep.json").read_bytes() == (serial_sweep / "sweep.json").read_bytes()
 
 
+def test_a_dask_scheduler_in_this_process_gives_the_serial_results(tmp_path, serial_sweep):
+    """The sweep through a Dask scheduler (``--scheduler``) in the default suite: a cluster of
+    one threaded worker inside the test's process (the stack is imported and the plant loaded
+    already, so it starts in about a second); the cells travel through the scheduler as with
+    remote workers and the results equal the serial sweep's."""
+    distributed = pytest.importorskip(
+        "distributed", reason='the Dask extra is not installed (pip install -e ".[distributed]")')
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        assert _sweep(tmp_path / "dask", "--scheduler", cluster.scheduler_address) == 0
+    assert (tmp_path / "dask" / "sweep.json").read_bytes() == (serial_sweep / "sweep.json").read_bytes()
+
+
 @pytest.mark.slow
 def test_the_dask_sweep_equals_the_local_sweep(tmp_path, serial_sweep):
     """Slow: a local Dask cluster starts two worker processes that each import the numerical
