@@ -37,13 +37,18 @@ the drift remedy of :mod:`hcctrl.controller` (tracked F_c0, leaky integral, part
 analysed here) turns that into a transient. The error the design tolerates
 (:func:`drift_loading`):
 
-* ``controller.static_force_estimate = "measured"`` (default): the controller engages the
-  tension feedback after ``controller.engagement_average_s`` = T of P-only operation with F^_c0
-  the mean measured cable force. Its error is the error of the mean of a stationary process,
+* ``controller.static_force_estimate = "measured"`` (default): the tension feedback runs from
+  t = 0 on the running mean of the measured cable force (:mod:`sim.components.controller`;
+  the loop of that averaging is constraint "engagement loop" of :mod:`analysis.tension_search`)
+  and engages after ``controller.engagement_average_s`` = T with F^_c0 the mean over T. Its
+  error is taken as the error of the mean of a stationary process,
   Var = int_0^inf S_F(w) [sin(w T/2)/(w T/2)]^2 dw with S_F = |F_c/z_tip|^2 S_tip the
-  cable-force spectrum of the P-only loop (:func:`engagement_force_error`), taken at
+  cable-force spectrum of the P-only loop (:func:`engagement_force_error`), at
   :data:`ENGAGEMENT_COVERAGE` = 3 standard deviations: the bound protects the end stops and
-  the landing, so it should hold for all but about one engagement in 370 (Gaussian).
+  the landing, so it should hold for all but about one engagement in 370 (Gaussian). The
+  P-only spectrum is conservative: the tension feedback that runs during the averaging takes
+  most of the load's motion, and so of the force's, out (baseline: 1.2 N measured against a
+  16 N standard error).
 * ``"load-mass"``: the step u M_lo g of ``controller.load_mass_uncertainty`` (issue 10).
 * in both, during payout F^_c0 follows the configured rope weight; its error
   ``cable.weight_uncertainty`` x (submerged weight per metre) x g x payout speed is a ramp r
@@ -138,7 +143,8 @@ def _p_only(k_p: float, velocity_feedforward_gain: float = 0.0) -> ControllerGai
 def engagement_force_error(config: Config, family: LiftFamily, gains: ControllerGains,
                            drag_N_s_m: float, tip_spectrum: tuple[np.ndarray, np.ndarray]
                            ) -> float:
-    """Standard error [N] of the P-only mean cable force over ``engagement_average_s`` = T.
+    """Standard error [N] of the mean cable force over ``engagement_average_s`` = T, from the
+    P-only loop's force spectrum (conservative: module docstring).
 
     Var = int S_F(w) [sin(w T/2)/(w T/2)]^2 dw, S_F = |F_c/z_tip|^2 S_tip of the P-only loop
     at the drag ``drag_N_s_m`` (sensing included). Where P control leaves the cable-load mode
@@ -309,6 +315,10 @@ class TensionGainPoint:
         Their damping ratios (negative: unstable), and that of the best integral-only design.
     least_damped_pole_recommended : complex
         The least-damped closed-loop pole of the recommended design [rad/s].
+    engagement_damping_recommended : float
+        The least cable-load mode damping ratio of the recommended design's loop during the
+        engagement's averaging (constraint "engagement loop"; inf without an averaging, nan
+        when infeasible).
     attenuation_p_only, attenuation_recommended : AttenuationPrediction
         Std-form irregular prediction without / with the recommended design (drag fixed point).
     attenuation_integral_only : float
@@ -348,6 +358,7 @@ class TensionGainPoint:
     mode_damping_recommended: float
     mode_damping_integral_only: float
     least_damped_pole_recommended: complex
+    engagement_damping_recommended: float
     attenuation_p_only: AttenuationPrediction
     attenuation_recommended: AttenuationPrediction
     attenuation_integral_only: float
@@ -408,6 +419,7 @@ class TensionGainPoint:
             "cable_mode_damping_ratio_recommended": self.mode_damping_recommended,
             "least_damped_pole_recommended": [self.least_damped_pole_recommended.real,
                                               self.least_damped_pole_recommended.imag],
+            "engagement_loop_damping_ratio_recommended": self.engagement_damping_recommended,
             "static_force_estimate": self.drift.source,
             "static_force_error_N": self.drift.step_N,
             "static_force_standard_error_N": self.drift.standard_error_N,
@@ -489,7 +501,9 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
     search = TensionSearch(family, p_only.drag_N_s_m, w, s, sensing_correction(config, base, w),
                            _noise_model(config, base), _k_i_upper_limit(family),
                            DriftLoad(loading.step_N, loading.ramp_N_s, allowance,
-                                     c.load_drift_limit_m), fixed=hold)
+                                     c.load_drift_limit_m), fixed=hold,
+                           engagement_average_s=(c.engagement_average_s
+                                                 if loading.source == "measured" else 0.0))
     result = search.search()
     best, integral = result.best, result.best_integral_only
     if best is not None and integral is not None and best.k_pt > 0.0 \
@@ -516,6 +530,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
             proportional_gain_upper_limit=math.nan, force_reference_time_s=math.inf,
             integral_leak_time_s=math.inf, mode_pole_recommended=p_mode,
             mode_damping_recommended=damping_ratio(p_mode), least_damped_pole_recommended=nan_pole,
+            engagement_damping_recommended=math.nan,
             attenuation_recommended=p_only, drift_peak_m=0.0, load_drift_peak_m=0.0,
             drift_rate_without_remedy_m_s=0.0, attenuation_without_remedy=p_only.attenuation,
             **common)
@@ -538,6 +553,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
         integral_leak_time_s=best.t_a, mode_pole_recommended=mode,
         mode_damping_recommended=damping_ratio(mode),
         least_damped_pole_recommended=_least_damped_pole(family, q),
+        engagement_damping_recommended=best.engagement_damping,
         attenuation_recommended=recommended, drift_peak_m=best.piston_peak_m,
         load_drift_peak_m=best.load_peak_m,
         drift_rate_without_remedy_m_s=drift_rate(gains, loading.step_N),

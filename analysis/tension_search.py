@@ -11,9 +11,16 @@ its noise); constraints:
    whole segment is sampled, at the factors 2^(k/2), k = -2..2 (:func:`margin_factors`).
 2. ``cable-mode damping``: the cable-load mode (the pole in which the load states participate
    most) has a damping ratio >= :data:`MIN_CABLE_MODE_DAMPING`.
-3. ``piston drift``: the piston's excursion after the static-force estimate's error stays
+3. ``engagement loop``: with the measured estimate, the loop that runs while the engagement
+   averages the static force (:mod:`sim.components.controller`: the design's gains, the
+   tracked static force following F_c at the running mean's rate 1/max(t, T_0), T_0 =
+   min(T_f, T)) is stable with the cable-load mode damped >= the same floor, frozen at the
+   rates 1/t it passes through, t in [T_0, T] (:data:`ENGAGEMENT_SAMPLES` rates, a factor
+   <= (T/T_0)^(1/3) apart); T = ``controller.engagement_average_s``. A P-only averaging would
+   leave short cables' cable-load mode growing.
+4. ``piston drift``: the piston's excursion after the static-force estimate's error stays
    within the drift allowance (half stroke less the 3-hour extreme piston travel and a band).
-4. ``load drift``: the load's excursion stays within ``controller.load_drift_limit_m``.
+5. ``load drift``: the load's excursion stays within ``controller.load_drift_limit_m``.
 
 Objective and constraints are evaluated at zero drag: the conservative side for the
 constraints, and the drag changes the attenuation of an admissible design (cable-mode damping
@@ -68,7 +75,9 @@ from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily
 MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
 GAIN_MARGIN_FACTOR = 2.0  # 6 dB on each tension gain, as (6.37) for K_p
 MARGIN_SAMPLES = 2  # the segment [g/2, 2 g] is checked at 2^(k/MARGIN_SAMPLES), |k| <= this
-CONSTRAINTS = ("stability margins", "cable-mode damping", "piston drift", "load drift")
+CONSTRAINTS = ("stability margins", "cable-mode damping", "engagement loop", "piston drift",
+               "load drift")
+ENGAGEMENT_SAMPLES = 4  # frozen rates of the averaging's running mean checked, ends included
 
 _Z_TIP, _DF, _U_V = (FAMILY_INPUTS.index(x) for x in ("z_tip", "dF_c0", "u_v"))
 _Z_LO, _X_P = FAMILY_OUTPUTS.index("z_lo"), FAMILY_OUTPUTS.index("x_p")
@@ -154,10 +163,13 @@ class Candidate:
         K_I [m/(N s)], K_P [m/N], T_f, T_a [s].
     attenuation : float
         The objective (std form; -inf where the loop is unstable).
-    stable_margins, damping_ok, piston_ok, load_ok : bool
+    stable_margins, damping_ok, engagement_ok, piston_ok, load_ok : bool
         The constraints (:data:`CONSTRAINTS`).
     mode_damping : float
         Damping ratio of the cable-load mode.
+    engagement_damping : float
+        The least damping ratio of the cable-load mode during the engagement's averaging
+        (-inf: unstable there, or not computed; inf: no averaging).
     piston_peak_m, load_peak_m : float
         The drift excursions for the :class:`DriftLoad` (inf where the loop is unstable or
         the cable mode not damped: there the drift is not computed).
@@ -170,15 +182,18 @@ class Candidate:
     attenuation: float
     stable_margins: bool
     damping_ok: bool
+    engagement_ok: bool
     piston_ok: bool
     load_ok: bool
     mode_damping: float
+    engagement_damping: float
     piston_peak_m: float
     load_peak_m: float
 
     @property
-    def flags(self) -> tuple[bool, bool, bool, bool]:
-        return self.stable_margins, self.damping_ok, self.piston_ok, self.load_ok
+    def flags(self) -> tuple[bool, bool, bool, bool, bool]:
+        return (self.stable_margins, self.damping_ok, self.engagement_ok, self.piston_ok,
+                self.load_ok)
 
     @property
     def admissible(self) -> bool:
@@ -218,8 +233,13 @@ class _Batch:
     stable: np.ndarray
     attenuation: np.ndarray
     mode_damping: np.ndarray
+    engagement_damping: np.ndarray
     piston_peak: np.ndarray
     load_peak: np.ndarray
+
+
+_BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
+                 "piston_peak", "load_peak")
 
 
 def simpson_weights(x: np.ndarray) -> np.ndarray:
@@ -262,13 +282,16 @@ class TensionSearch:
     grid : SearchGrid
     fixed : dict, optional
         Coordinates held fixed (``"k_i"``, ``"k_pt"``, ``"t_f"``, ``"t_a"``).
+    engagement_average_s : float
+        T of the engagement's averaging (constraint 3); 0: no averaging (engaged from t = 0).
     """
 
     def __init__(self, family: LiftFamily, drag: float, omega: np.ndarray, density: np.ndarray,
                  correction: np.ndarray | None, noise: tuple[np.ndarray, np.ndarray] | None,
                  k_i_upper: float, drift: DriftLoad, grid: SearchGrid = GRID,
-                 fixed: dict[str, float] | None = None):
+                 fixed: dict[str, float] | None = None, engagement_average_s: float = 0.0):
         self.family, self.drag, self.drift, self.grid = family, drag, drift, grid
+        self.averaging_s = float(engagement_average_s)
         self.fixed = dict(fixed or {})
         omega, density = np.asarray(omega, float), np.asarray(density, float)
         # the spectrum's grid thinned to a Simpson quadrature: |T|^2 of an admissible design is
@@ -317,38 +340,67 @@ class TensionSearch:
         if len(out) == 1:
             return out[0]
         return _Batch(*(np.concatenate([getattr(b, f) for b in out]) for f in
-                        ("q", "stable", "attenuation", "mode_damping", "piston_peak", "load_peak")))
+                        _BATCH_FIELDS))
 
     def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
         self.evaluations += len(q)
         fam = self.family
         theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
-        a, b = fam.a_matrix(theta), fam.b_matrix(theta)
-        poles, right = np.linalg.eig(a)
-        stable = np.all(poles.real < 0.0, axis=-1)
+        b = fam.b_matrix(theta)
+        stable, zeta, m = self._modes(theta)
         n = len(q)
         att = np.full(n, -np.inf)
-        zeta = np.full(n, -np.inf)
+        engaged = np.full(n, -np.inf)
         piston = np.full(n, np.inf)
         load = np.full(n, np.inf)
         k = np.flatnonzero(stable)
         if k.size:
-            poles, right, b = poles[k], right[k], b[k]
-            try:
-                left = np.linalg.inv(right)
-            except np.linalg.LinAlgError:  # a defective member: solve one by one
-                left = np.array([np.linalg.pinv(v) for v in right])
-            m = modal.Modes(poles=poles, right=right, left=left)
-            weight = np.where(poles.imag < 0.0, -np.inf, m.participation(fam.load_states))
-            mode = np.take_along_axis(poles, np.argmax(weight, axis=-1)[:, None], -1)[:, 0]
-            zeta[k] = -mode.real / np.maximum(np.abs(mode), 1e-300)
-            att[k] = self._attenuation(m, b)
+            att[k] = self._attenuation(m, b[k])
             need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
             if need.any():
-                sub = modal.Modes(poles=poles[need], right=right[need], left=left[need])
-                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[need])
+                sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
+                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]])
+                engaged[k[need]] = self._engagement_damping(q[k[need]])
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
-                      piston_peak=piston, load_peak=load)
+                      engagement_damping=engaged, piston_peak=piston, load_peak=load)
+
+    def _modes(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, modal.Modes]:
+        """Stability, cable-load mode damping (-inf where unstable) and the modes of the
+        stable members of the family at theta (N, 5)."""
+        poles, right = np.linalg.eig(self.family.a_matrix(theta))
+        stable = np.all(poles.real < 0.0, axis=-1)
+        zeta = np.full(len(theta), -np.inf)
+        k = np.flatnonzero(stable)
+        poles, right = poles[k], right[k]
+        try:
+            left = np.linalg.inv(right)
+        except np.linalg.LinAlgError:  # a defective member: solve one by one
+            left = np.array([np.linalg.pinv(v) for v in right])
+        m = modal.Modes(poles=poles, right=right, left=left)
+        if k.size:
+            weight = np.where(poles.imag < 0.0, -np.inf, m.participation(self.family.load_states))
+            mode = np.take_along_axis(poles, np.argmax(weight, axis=-1)[:, None], -1)[:, 0]
+            zeta[k] = -mode.real / np.maximum(np.abs(mode), 1e-300)
+        return stable, zeta, m
+
+    def engagement_rates(self, q: np.ndarray) -> np.ndarray:
+        """The running mean's rates 1/t, t from T down to T_0 = min(T_f, T) (constraint 3), at
+        which the averaging loop of each design q (N, 4) is checked (N, ENGAGEMENT_SAMPLES)."""
+        t_0 = np.minimum(1.0 / q[:, 2], self.averaging_s)
+        k = np.arange(ENGAGEMENT_SAMPLES) / (ENGAGEMENT_SAMPLES - 1)
+        return (1.0 / self.averaging_s) * (self.averaging_s / t_0[:, None]) ** k
+
+    def _engagement_damping(self, q: np.ndarray) -> np.ndarray:
+        """Least cable-load mode damping of the averaging loop (constraint 3) of the designs q
+        (N, 4): -inf where unstable, inf without an averaging."""
+        if self.averaging_s <= 0.0:
+            return np.full(len(q), np.inf)
+        rates = self.engagement_rates(q)
+        frozen = np.repeat(q[:, None, :], ENGAGEMENT_SAMPLES, axis=1)
+        frozen[:, :, 2] = rates
+        theta = np.concatenate([frozen.reshape(-1, 4), np.zeros((frozen.size // 4, 1))], axis=1)
+        _, zeta, _ = self._modes(theta)
+        return zeta.reshape(len(q), ENGAGEMENT_SAMPLES).min(axis=1)
 
     def _attenuation(self, m: modal.Modes, b: np.ndarray) -> np.ndarray:
         fam = self.family
@@ -425,12 +477,14 @@ class TensionSearch:
         return [Candidate(k_i=float(q[0]), k_pt=float(q[1]), t_f=float(1.0 / q[2]),
                           t_a=float(1.0 / q[3]), attenuation=float(att), stable_margins=bool(ok),
                           damping_ok=bool(z >= MIN_CABLE_MODE_DAMPING),
+                          engagement_ok=bool(ze >= MIN_CABLE_MODE_DAMPING),
                           piston_ok=bool(p <= d.piston_allowance_m),
                           load_ok=bool(lo <= d.load_limit_m), mode_damping=float(z),
-                          piston_peak_m=float(p), load_peak_m=float(lo))
-                for q, att, ok, z, p, lo in zip(batch.q, batch.attenuation, margins,
-                                                batch.mode_damping, batch.piston_peak,
-                                                batch.load_peak)]
+                          engagement_damping=float(ze), piston_peak_m=float(p),
+                          load_peak_m=float(lo))
+                for q, att, ok, z, ze, p, lo in zip(batch.q, batch.attenuation, margins,
+                                                    batch.mode_damping, batch.engagement_damping,
+                                                    batch.piston_peak, batch.load_peak)]
 
     def evaluate(self, q: np.ndarray) -> list[Candidate]:
         """Every constraint and the objective at the points q (N, 4)."""
@@ -440,9 +494,10 @@ class TensionSearch:
     # --- the search ----------------------------------------------------------------------
 
     def _prefix_flags(self, batch: _Batch, margins: np.ndarray) -> np.ndarray:
-        """(N, 4) bools: the constraints of :data:`CONSTRAINTS` in order."""
+        """(N, 5) bools: the constraints of :data:`CONSTRAINTS` in order."""
         d = self.drift
         return np.column_stack([margins, batch.mode_damping >= MIN_CABLE_MODE_DAMPING,
+                                batch.engagement_damping >= MIN_CABLE_MODE_DAMPING,
                                 batch.piston_peak <= d.piston_allowance_m,
                                 batch.load_peak <= d.load_limit_m])
 
@@ -490,9 +545,7 @@ class TensionSearch:
         keep = np.zeros(stable.shape, dtype=bool)
         keep[inner] = True
         sel = keep.reshape(-1)
-        points = _Batch(*(getattr(batch, name)[sel].copy() for name in
-                          ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                           "load_peak")))
+        points = _Batch(*(getattr(batch, name)[sel].copy() for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 
     def _fine_axes(self, around: Candidate) -> dict[str, np.ndarray]:
@@ -534,12 +587,11 @@ class TensionSearch:
             if not drift_known and prefix > 2:
                 again = self._batch(batch.q[idx])
                 batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
+                batch.engagement_damping[idx] = again.engagement_damping
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
             idx = idx[np.all(flags[:, 1:prefix], axis=1)]
             for i in idx:  # the margins, best first, until enough are found
-                part = _Batch(*(getattr(batch, f)[i:i + 1] for f in
-                                ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                                 "load_peak")))
+                part = _Batch(*(getattr(batch, f)[i:i + 1] for f in _BATCH_FIELDS))
                 (c,) = self._candidates(part, self.margins(part.q))
                 if c.stable_margins:
                     found.append(c)
@@ -601,9 +653,8 @@ class TensionSearch:
         def pooled() -> tuple[_Batch, np.ndarray]:
             if len(stages) == 1:
                 return stages[0]
-            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages]) for name in
-                             ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                              "load_peak"))),
+            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
+                             for name in _BATCH_FIELDS)),
                     np.concatenate([m for _, m in stages]))
 
         def starts(k: int) -> list[list[Candidate]]:

@@ -237,9 +237,8 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
         noise_m, piece = noise_along(t + half, noise_breaks, noise_coef, piece)
         noise1, piece = noise_along(t1, noise_breaks, noise_coef, piece)
         # the plant at the step's start: its output sample and its events; the step
-        if i == engage_step:  # the signals at t_e, then the reset
-            evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
-            engage(x, p, tension, sig)
+        if i == engage_step:  # the averaging of the static force ends at t_e
+            engage(x)
         evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
         if i % stride == 0:
             record(out[i // stride], xv, sv, sources)
@@ -330,11 +329,10 @@ def derivative(t: float, x: np.ndarray, params: np.ndarray, tension_gains: np.nd
 
 
 @jit_entry
-def engage_records(x: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
-                   signals: np.ndarray) -> None:
-    """:func:`sim.components.controller.engage` called from Python (records as arrays of
+def engage_records(x: np.ndarray) -> None:
+    """:func:`sim.components.controller.engage` called from Python (the state as an array of
     one, as for :func:`derivative`)."""
-    engage(x[0], params[0], tension_gains[0], signals[0])
+    engage(x[0])
 
 
 def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
@@ -387,10 +385,9 @@ def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
         completed = bool(sol.success) and bool(np.all(np.isfinite(sol.y)))
         if not completed:
             break
-        if not last:  # the state at t_e, its signals, the reset
+        if not last:  # the state at t_e, the end of the averaging
             xv[active] = sol.y[:, -1]
-            derivative(t1, x, params, tension, source, noise_spline, dx, signals)
-            engage_records(x, params, tension, signals)
+            engage_records(x)
     if not completed:
         append(log, t_last, PlantEvent.NON_FINITE)
     return _raw_run(out[:rows], bank.records[STATE:STATE + 1].copy(), t_last, nfev,

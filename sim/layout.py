@@ -101,7 +101,7 @@ PARAMETERS = Layout("plant parameter", (
     real("bypass_opening_time_s", "first-order opening time of the bypass"),
     # controller (6.1, section 6.7)
     real("kp", "K_p [m/m]"),
-    real("engagement_time_s", "t_e: the tension feedback engages here, on a step (0 = engaged "
+    real("engagement_time_s", "t_e: the averaging of F^_c0 ends here, on a step (0 = engaged "
                               "from t = 0)"),
     real("rope_weight_estimate_kg_m", "w^, the submerged rope weight per length the set point "
                                       "believes [kg/m]"),
@@ -147,10 +147,8 @@ STATES = Layout("state", (
                                "dt with its leak [m]"),
     real("bypass_opening", "opening of the fallback bypass valve, 0..1"),
     real("force_estimate_N", "F^_c0, the static force the tension feedback tracks [N]"),
-    real("tension_engaged", "0 during the P-only engagement phase, 1 once the tension feedback "
-                            "is engaged (a mode: constant between resets)"),
-    real("engagement_sum_N_s", "int (F_c - the set point's payout part) dt of the engagement "
-                               "phase [N s]"),
+    real("tension_engaged", "0 while the engagement phase averages F^_c0, 1 once engaged (a "
+                            "mode: constant between resets)"),
     real("w_hp", "heave-filter state w [m s^2] (constant 0 without the filter)"),
     real("w_hp_dot", "heave-filter state w' [m s] (constant 0 without the filter)"),
     real("x_v", "position of the dynamic spool [m] (constant without spool dynamics)"),
@@ -383,16 +381,19 @@ def replaced(params: np.ndarray, **changes: float | bool) -> np.ndarray:
 def initial_state(config: Config, equilibrium: Equilibrium,
                   engagement_time_s: float = 0.0) -> np.ndarray:
     """The static equilibrium as one :data:`STATES` record (shape (1,)): energy integrators at
-    0, the controller's tracked static force at the value it believes, the dynamic spool at
-    its equilibrium opening; the tension feedback engaged unless an engagement phase
-    (``engagement_time_s`` > 0) comes first."""
+    0, the dynamic spool at its equilibrium opening; the tension feedback engaged unless an
+    engagement phase (``engagement_time_s`` > 0) comes first, whose running mean starts at the
+    first sample F_c(0) (the static force of the equilibrium); engaged from t = 0, the tracked
+    static force starts at the value the controller believes."""
     x0 = STATES.zeros()
-    x0["tension_engaged"] = 0.0 if engagement_time_s > 0.0 else 1.0
+    averaging = engagement_time_s > 0.0
+    x0["tension_engaged"] = 0.0 if averaging else 1.0
     x0["x_p"] = equilibrium.piston_m
     x0["p_a1"], x0["p_a2"] = equilibrium.p_a1_Pa, equilibrium.p_a2_Pa
     x0["p_p1"], x0["p_p2"] = equilibrium.p_p1_Pa, equilibrium.p_p2_Pa
     x0["p_s"] = equilibrium.supply_Pa
-    x0["force_estimate_N"] = controller_static_force(config)
+    x0["force_estimate_N"] = (static_cable_force(config) if averaging
+                              else controller_static_force(config))
     x0["x_v"] = equilibrium.spool_m
     return x0
 
@@ -408,7 +409,6 @@ def state_scales(params: np.ndarray) -> np.ndarray:
         scale[name] = pressure
     scale["tension_integral_m"] = p["half_stroke_m"]  # a reference shift [m]
     scale["force_estimate_N"] = max(p["static_cable_force_N"], 1.0)
-    scale["engagement_sum_N_s"] = scale["force_estimate_N"] * max(p["engagement_time_s"], 1.0)
     scale["x_v"] = scale["v_v"] = p["spool_max_m"]
     omega_c = p["highpass_omega_rad_s"]
     if omega_c > 0.0:  # w ~ z / w_c^2 and w' ~ z / w_c for a 1 m heave
@@ -422,11 +422,10 @@ def present_states(params: np.ndarray) -> np.ndarray:
     """Which states can move (bool vector in :data:`STATES` order): those of an absent heave
     filter or spool dynamics stay constant, and the reference path leaves them out of the
     integration so that they do not dilute solve_ivp's RMS error norm; so does the
-    engagement's mode (changed only by its reset) and, without an engagement phase, its sum."""
+    engagement's mode (changed only by its reset)."""
     p = params[0]
     present = np.ones(len(STATES), dtype=bool)
     present[[STATES.index("w_hp"), STATES.index("w_hp_dot")]] = p["highpass_omega_rad_s"] > 0.0
     present[[STATES.index("x_v"), STATES.index("v_v")]] = p["spool_omega_rad_s"] > 0.0
     present[STATES.index("tension_engaged")] = False  # a mode, set by the engagement's reset
-    present[STATES.index("engagement_sum_N_s")] = p["engagement_time_s"] > 0.0
     return present

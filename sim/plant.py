@@ -58,7 +58,7 @@ def evaluate(t: float, x: np.record, p: np.record, tension: np.record, tip: Kine
     rope = cable(t, x, p, tip[0], dx, sig)  # (6.2)-(6.3), paid out by the winch
     measured = measured_heave(x, p, delayed, noise, dx)  # the motion sensor
     bypass = fault_reaction(x, p, dx)  # supply monitor and fallback bypass (section 6.8.2)
-    command = control_law(x, p, tension, rope, measured, bypass, dx, sig)  # (6.1), 6.7
+    command = control_law(t, x, p, tension, rope, measured, bypass, dx, sig)  # (6.1), 6.7
     x_v = spool(x, p, command, dx, sig)
     f_passive = passive_cylinder(x, p, dx, sig)  # (6.14)-(6.16)
     f_active = active_cylinder(t, x, p, x_v, bypass, dx, sig)  # (6.18), (6.25)-(6.27), 6.9

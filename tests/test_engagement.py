@@ -1,13 +1,14 @@
 """The engagement phase of the tension feedback in the nonlinear plant (issue 14 §2).
 
-With ``controller.static_force_estimate = "measured"`` a run with tension feedback is P-only
-for ``controller.engagement_average_s``, averages the measured cable force less the payout part
-of its set point, and engages bumpless with F^_c0 = that mean (:mod:`sim.engagement`,
-:func:`sim.components.controller.engage`). Tested as physics: the phase is exactly the P loop
-(6.1); the reference shift is continuous at t_e; the mean measures the static force of t = 0
-(6.4) during a payout, and a rope-weight error enters it as the closed form says; both
-integrators engage alike; the slow transient after a static-force error agrees with the
-linear drift peaks of :mod:`analysis.tension_search`.
+With ``controller.static_force_estimate = "measured"`` a run with tension feedback runs it from
+t = 0 on the running mean of the measured cable force less the payout part of its set point,
+and engages after ``controller.engagement_average_s`` with F^_c0 = that mean
+(:mod:`sim.engagement`, :func:`sim.components.controller.engage`). Tested as physics: the
+estimate is the cumulative mean; the tension feedback acts during the averaging (on a short
+cable the averaging is stable where P control is not) and nothing jumps at t_e; the mean
+measures the static force of t = 0 (6.4) during a payout, and a rope-weight error enters it as
+the closed form says; both integrators engage alike; the slow transient after a static-force
+error agrees with the linear drift peaks of :mod:`analysis.tension_search`.
 """
 
 from __future__ import annotations
@@ -52,45 +53,64 @@ def run(integrator: str = "fixed", **overrides) -> sim.SimulationResult:
     return _run(tuple(sorted(overrides.items())), integrator)
 
 
-def test_the_engagement_phase_is_the_p_loop_until_t_e():
-    """(6.1): before t_e the tension terms are off, so the run is the P-only run sample for
-    sample; from t_e on it differs (the tension feedback acts)."""
-    engaged = run(**SHORT, **DESIGN)
+def test_the_averaging_is_the_cumulative_mean_of_the_cable_force_after_t_0():
+    """F^' = (F_c - F^)/max(t, T_0), T_0 = min(T_f, t_e): from T_0 on, d(t F^)/dt = F_c, so
+    t_e F^(t_e) - T_0 F^(T_0) = int_{T_0}^{t_e} F_c dt (the cumulative mean; trapezoid of the
+    20 Hz output, to 1e-3 of the wave force's spread); before T_0 F^ starts at the first
+    sample F_c(0), the static force of the equilibrium (6.4)."""
+    t_f = 4.0
+    r = run(**SHORT, **{**DESIGN, "controller.force_reference_time_s": t_f})
+    s, t = r.series, r.time_s
+    estimate, force = s["static_force_estimate_N"], s["cable_force_N"]
+    assert estimate[0] == pytest.approx(static_cable_force(BASE), rel=1e-12)
+    i_0 = int(np.searchsorted(t, t_f - 1e-9))
+    i_e = int(np.searchsorted(t, r.engagement_time_s - 1e-9))
+    integral = float(np.trapezoid(force[i_0:i_e + 1], t[i_0:i_e + 1]))
+    identity = t[i_e] * estimate[i_e] - t[i_0] * estimate[i_0]
+    spread = float(np.ptp(force[:i_e]))
+    assert spread > 100.0  # the waves move the force: the identity is not trivially met
+    assert identity == pytest.approx(integral, abs=1e-3 * spread * t[i_e])
+
+
+def test_the_tension_feedback_acts_during_the_averaging_and_nothing_jumps_at_t_e():
+    """The loop of the averaging is the damped one: the reference shift x_t = -I - K_P e acts
+    before t_e (the run differs from the P-only one), and at t_e every state is continuous
+    (bumpless): the shift's step over the output interval at t_e is no larger than its steps
+    over the neighbouring intervals."""
+    k_pt = 1.0e-6  # m/N
+    r = run(**SHORT, **DESIGN, **{"controller.tension_proportional_gain": k_pt})
     p_only = run(**SHORT)
-    t_e = engaged.engagement_time_s
-    assert t_e == pytest.approx(20.0)
-    before = engaged.time_s < t_e
-    for channel in ("piston_position_m", "load_position_m", "cable_force_N", "p_a1_Pa"):
-        np.testing.assert_allclose(engaged.series[channel][before],
-                                   p_only.series[channel][before], rtol=1e-12, atol=1e-12)
-    after = engaged.time_s > t_e + 5.0
-    assert not np.allclose(engaged.series["piston_reference_m"][after],
-                           p_only.series["piston_reference_m"][after], rtol=0, atol=1e-6)
-    assert engaged.analysis_start_s == pytest.approx(t_e + SHORT["sim.transient_s"])
-
-
-def test_engagement_is_bumpless_the_reference_shift_is_continuous_at_t_e():
-    """x_t = -K_I-integral - K_P e is 0 before t_e (P-only) and starts at 0 after it: the
-    integral state starts at -K_P e(t_e). With K_P > 0 and the wave force error at t_e
-    a step of K_P e would show; the shift is 0 at t_e and grows smoothly."""
-    k_pt = 1.0e-6  # m/N: a step K_P e(t_e) of ~0.2 mm at the ~200 N force error there
-    r = run(**SHORT, **DESIGN, **{"controller.tension_proportional_gain": k_pt,
-                                  "sea.kind": "irregular"})
     s = r.series
     shift = s["piston_reference_m"] + 0.5 * s["tip_heave_m"]  # ideal sensor: x_d = -z/2 + x_t
     i_e = int(np.searchsorted(r.time_s, r.engagement_time_s - 1e-9))
-    error = s["cable_force_N"][i_e] - s["cable_force_set_point_N"][i_e]
-    assert abs(k_pt * error) > 1e-4  # a bump would have been visible
-    assert np.all(shift[:i_e] == 0.0)
-    assert abs(shift[i_e]) < 1e-9
-    # one output interval later: x_t = -K_P (e - e(t_e)) - int K_I e dt (trapezoid), not the
-    # -K_P e of a controller that did not start its integral at -K_P e(t_e)
-    later = s["cable_force_N"][i_e + 1] - s["cable_force_set_point_N"][i_e + 1]
-    dt = 1.0 / BASE.sim.output_rate_hz
-    expected = -k_pt * (later - error) - K_I * dt * 0.5 * (error + later)
-    assert shift[i_e + 1] == pytest.approx(expected, rel=0.05)
-    unbumped = -k_pt * later - K_I * dt * 0.5 * (error + later)
-    assert abs(shift[i_e + 1] - expected) < 0.2 * abs(unbumped - expected)
+    assert np.max(np.abs(shift[:i_e])) > 1e-3
+    assert not np.allclose(s["load_position_m"][:i_e], p_only.series["load_position_m"][:i_e],
+                           rtol=0, atol=1e-5)
+    steps = np.abs(np.diff(shift[i_e - 20:i_e + 21]))
+    assert steps[20] <= 1.5 * max(np.max(steps[:20]), np.max(steps[21:]))
+    assert r.analysis_start_s == pytest.approx(r.engagement_time_s + SHORT["sim.transient_s"])
+
+
+# the recommended design of the baseline at 10 m (hcctrl design --json --set cable.length_m=10)
+SHORT_CABLE = {"cable.length_m": 10.0, "controller.tension_integral_gain": 2.1738465091288196e-05,
+               "controller.tension_proportional_gain": 1.7686593562079934e-08,
+               "controller.force_reference_time_s": 256.0,
+               "controller.integral_leak_time_s": 128.0}
+
+
+def test_on_a_short_cable_the_averaging_loop_is_stable_where_p_control_is_not():
+    """Issue 14 (a): at 10 m the P loop alone leaves the cable-load mode growing (pole +1.25
+    1/s, fig. 6.15); the averaging runs the tension feedback, so the load's motion over the
+    averaging stays bounded (std below 3 % of the tip's) while the P-only run's grows to
+    the end stops or non-physical."""
+    averaged = compute_metrics(run(**SHORT, **SHORT_CABLE))
+    assert averaged.stable and not averaged.end_stop_hit
+    r = run(**SHORT, **SHORT_CABLE)
+    before = r.time_s < r.engagement_time_s
+    load, tip = r.series["load_position_m"][before], r.series["tip_heave_m"][before]
+    assert np.std(load) < 0.03 * np.std(tip)
+    p_only = compute_metrics(run(**SHORT, **{"cable.length_m": 10.0}))
+    assert not p_only.stable or p_only.end_stop_hit or p_only.load_heave_std_m > 0.1 * np.std(tip)
 
 
 ROPE = {"cable.mass_per_length_kg_m": 38.51, "cable.submerged_mass_per_length_kg_m": 33.59,
@@ -111,17 +131,19 @@ def test_the_mean_measures_the_static_force_of_t_0_during_a_payout():
     assert abs(m.static_force_estimate_error_N) < 0.02 * abs(plain)
 
 
-def test_a_rope_weight_error_biases_the_mean_by_the_closed_form():
+def test_a_rope_weight_error_biases_the_mean_less_than_open_loop():
     """With the controller believing w^ != w (``controller.rope_weight_estimate_kg_m``), the
-    set point's payout part is w^ g payout, so the estimate moves by (w - w^) g mean(payout)
-    over [0, t_e] against the same run with the true weight: within 1 %."""
+    set point's payout part is w^ g payout, so an open-loop mean of F_c less it would move by
+    (w - w^) g mean(payout) over [0, t_e]. The tension feedback runs during the averaging and
+    regulates the cable force toward the believed set point (through the load's drag and
+    inertia during the payout), so the estimate moves the same way but by less."""
     believed = 1.05 * 33.59
     r = run(**SHORT, **DESIGN, **ROPE, **{"controller.rope_weight_estimate_kg_m": believed})
     exact = compute_metrics(run(**SHORT, **DESIGN, **ROPE)).static_force_estimate_error_N
     before = r.time_s < r.engagement_time_s
-    expected = (33.59 - believed) * G * float(np.mean(r.series["winch_payout_m"][before]))
+    open_loop = (33.59 - believed) * G * float(np.mean(r.series["winch_payout_m"][before]))
     shift = compute_metrics(r).static_force_estimate_error_N - exact
-    assert shift == pytest.approx(expected, rel=0.01)
+    assert 0.05 < shift / open_loop < 1.0
 
 
 def test_both_integrators_engage_alike():
@@ -235,8 +257,8 @@ def test_baseline_engagement_stays_within_both_drift_bounds():
     """Issue 14 §3 baseline (500 m, measured estimate, the controller's load mass 5 % off):
     predicted irregular attenuation >= 99.5 %; in the 600 s run the engagement measures the
     static force (the belief does not matter) and its transient stays within the piston
-    allowance and the load's 0.1 m (measured: error -10 N, piston 0.028 m of 0.89 m, load
-    0.033 m)."""
+    allowance and the load's 0.1 m (measured: error 1.2 N, piston 0.018 m of 0.89 m, load
+    0.014 m)."""
     point, m = _baseline_run(500.0, 600.0)
     assert point.attenuation_recommended.attenuation >= 0.995
     assert abs(m.static_force_estimate_error_N) < point.drift.step_N
@@ -247,27 +269,19 @@ def test_baseline_engagement_stays_within_both_drift_bounds():
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
-    "finding: the 600 s run gives 97.73 % in its window (120-600 s) against 99.70 % predicted: "
-    "the engagement's slow transient (a 10 N estimate error and the P-only phase's motion, "
-    "T_a = 512 s) is load motion the std form counts; 99.18 % over 300-600 s, 99.64 % over "
-    "1200-1800 s, and 99.70 % over 300-600 s with the load's 60 s moving average taken out: "
-    "the wave-band attenuation is the prediction, the drift is what the design's objective "
-    "leaves out"))
+    "finding: the 600 s run gives 98.75 % in its window (120-600 s) against 99.70 % predicted "
+    "(97.73 % with the former P-only averaging): at t_e the running mean's rate 1/t_e gives "
+    "way to the remedy's 1/T_f and the load's slow mode takes a ~10 mm offset that decays "
+    "with T_a = 512 s inside the window (99.25 % with T_a = 32 s); the design's objective does "
+    "not count this transient yet"))
 def test_baseline_nonlinear_run_within_half_a_point_of_the_prediction():
     """Issue 14 §3: the nonlinear 600 s run within 0.5 point of the predicted attenuation."""
     point, m = _baseline_run(500.0, 600.0)
     assert m.attenuation >= point.attenuation_recommended.attenuation - 0.005
 
 
-P_ONLY_UNSTABLE = pytest.mark.xfail(strict=True, reason=(
-    "finding: on 10 m the P loop alone is unstable (cable-load pole +1.25 1/s), so the 60 s "
-    "P-only engagement phase grows the mode until the mean is 1.8 kN off (3 sigma tolerated: "
-    "36 N); the engaged transient drives the load 3 m and the piston into an end stop"))
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("length_m", [pytest.param(10.0, marks=P_ONLY_UNSTABLE), 100.0, 500.0,
-                                      3000.0])
+@pytest.mark.parametrize("length_m", [10.0, 100.0, 500.0, 3000.0])
 def test_three_hour_runs_keep_the_mean_piston_within_10_percent_of_the_stroke(length_m):
     """Issue 14 §3: 3-hour runs with the recommended design at each length, measured estimate
     (the belief 5 % off): the mean piston within +-10 % of the stroke, no end stop."""

@@ -7,10 +7,15 @@ cable force in, spool command out; it integrates the tension feedback's two stat
 integral term and the tracked static force of the drift remedy, :mod:`hcctrl.controller`).
 
 Engagement phase (``controller.static_force_estimate = "measured"``, :mod:`sim.engagement`):
-until t_e the controller runs P-only (the tension terms off) and integrates the measured cable
-force less the payout part of its set point; :func:`engage` then sets F^_c0 to that mean and
-starts the integral term at -K_P e(t_e), so that the reference shift is continuous
-(bumpless).
+the tension feedback runs from t = 0, so the loop of the averaging is the damped one the design
+checks (a P-only phase leaves the cable-load mode of short cables growing). Until t_e its
+F^_c0 is the running mean of the measured cable force less the payout part of its set point:
+the tracked static force F^ starts at the first sample F_c(0) and follows
+F^' = (F_c - F_set) / max(t, T_0), T_0 = min(T_f, t_e) (:func:`running_mean_rate`): the
+remedy's tracking for t < T_0, then the rate 1/t of a cumulative mean, so that F^(t_e) is the
+mean over [0, t_e] (the first T_0 weighted exponentially). :func:`engage` ends the averaging:
+from t_e the remedy tracks at 1/T_f. Nothing jumps at t_e (the reference shift and both
+tension states are continuous): only the rate of F^ changes.
 """
 
 from __future__ import annotations
@@ -112,10 +117,11 @@ def spool_command(kp: float, reference_m: float, piston_m: float, spool_max_m: f
 
 
 @jit_inline
-def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
+def control_law(t: float, x: np.record, p: np.record, tension: np.record, cable: Cable,
                 measured: tuple[float, float, float], bypass_opening: float, dx: np.record,
                 sig: np.record) -> float:
-    """The spool command [m] from the measured heave (z, z', z'') and the cable force.
+    """The spool command [m] at time ``t`` [s] from the measured heave (z, z', z'') and the
+    cable force.
 
     The set point follows the payout profile (a lowering) plus the drift remedy's tracked
     offset of the static force; the tension gains (``tension``, a
@@ -127,18 +133,14 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
                                   cable.payout_acceleration_m_s2, p) - p.static_cable_force_N
     f_set = payout_part + x.force_estimate_N
     force_error = cable.force_N - f_set
+    k_i, k_pt = gains_at(cable.length_m, tension)
+    x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
+    dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
+                                                p.integral_leak_rate)
     if x.tension_engaged > 0.5:
-        k_i, k_pt = gains_at(cable.length_m, tension)
-        x_d = piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
-        dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
-                                                    p.integral_leak_rate)
         dx.force_estimate_N = p.force_reference_rate * force_error
-        dx.engagement_sum_N_s = 0.0
-    else:  # the engagement phase: P only, averaging the static force of t = 0
-        x_d = -0.5 * z_m
-        dx.tension_integral_m = 0.0
-        dx.force_estimate_N = 0.0
-        dx.engagement_sum_N_s = cable.force_N - payout_part
+    else:  # the averaging of the engagement phase: F^ is the running mean of F_c - payout part
+        dx.force_estimate_N = running_mean_rate(t, p) * force_error
     dx.tension_engaged = 0.0
     sig.piston_reference_m = x_d
     sig.cable_force_set_point_N = f_set
@@ -151,17 +153,20 @@ def control_law(x: np.record, p: np.record, tension: np.record, cable: Cable,
 
 
 @jit_internal
-def engage(x: np.record, p: np.record, tension: np.record, sig: np.record) -> None:
-    """Engage the tension feedback at t_e (state ``x`` at t_e, ``sig`` its signals), in place.
+def running_mean_rate(t: float, p: np.record) -> float:
+    """1/max(t, T_0) [1/s], T_0 = min(T_f, t_e): the rate at which the tracked static force
+    follows F_c - F_set during the averaging (module docstring). F^' = (F_c - F^)/t is the
+    cumulative mean (d/dt of int_0^t F_c / t); capped at the remedy's 1/T_f, the first T_0
+    seconds are the remedy's exponential tracking from F_c(0)."""
+    t_0 = p.engagement_time_s
+    if p.force_reference_rate > 0.0:
+        t_0 = min(t_0, 1.0 / p.force_reference_rate)
+    return 1.0 / max(t, t_0)
 
-    F^_c0 becomes the mean of the engagement phase, int_0^t_e (F_c - payout part) dt / t_e:
-    the static force at t = 0, to which the set point adds the payout part. The integral term
-    starts at -K_P e(t_e), e = F_c - F_set with the new F^_c0, so that the reference shift
-    x_t = -I - K_P e is 0 on both sides of t_e (bumpless).
-    """
-    payout_part = sig.cable_force_set_point_N - x.force_estimate_N
-    x.force_estimate_N = x.engagement_sum_N_s / p.engagement_time_s
-    error = sig.cable_force_N - (payout_part + x.force_estimate_N)
-    _, k_pt = gains_at(sig.cable_length_m, tension)
-    x.tension_integral_m = -k_pt * error
+
+@jit_internal
+def engage(x: np.record) -> None:
+    """End the averaging at t_e (state ``x`` at t_e), in place: from now on the tracked static
+    force F^ follows the remedy's 1/T_f. F^(t_e), the running mean of the measured force, is
+    the F^_c0 the tension feedback engages with; every state is continuous (bumpless)."""
     x.tension_engaged = 1.0
