@@ -40,15 +40,15 @@ analysed here) turns that into a transient. The error the design tolerates
 * ``controller.static_force_estimate = "measured"`` (default): the tension feedback runs from
   t = 0 on the running mean of the measured cable force (:mod:`sim.components.controller`;
   the loop of that averaging is constraint "engagement loop" of :mod:`analysis.tension_search`)
-  and engages after ``controller.engagement_average_s`` = T with F^_c0 the mean over T. Its
-  error is taken as the error of the mean of a stationary process,
-  Var = int_0^inf S_F(w) [sin(w T/2)/(w T/2)]^2 dw with S_F = |F_c/z_tip|^2 S_tip the
-  cable-force spectrum of the P-only loop (:func:`engagement_force_error`), at
-  :data:`ENGAGEMENT_COVERAGE` = 3 standard deviations: the bound protects the end stops and
-  the landing, so it should hold for all but about one engagement in 370 (Gaussian). The
-  P-only spectrum is conservative: the tension feedback that runs during the averaging takes
-  most of the load's motion, and so of the force's, out (baseline: 1.2 N measured against a
-  16 N standard error).
+  and engages after ``controller.engagement_average_s`` = T with F^_c0 the mean over T. What
+  the remedy's loop inherits is the equivalent step dF_eq of :mod:`analysis.tension_engagement`
+  (the estimate's error, and the offset the integral collects while the running mean is
+  slower than the remedy), a linear functional of the cable force over [0, T]: its variance is
+  int S_F |G|^2 dw with S_F = |F_c/z_tip|^2 S_tip of each design's own loop (the first sample
+  F_c(0) counted as a sample of the stationary force: conservative against a start at rest).
+  The drift constraints take :data:`ENGAGEMENT_COVERAGE` = 3 standard deviations: the bound
+  protects the end stops and the landing, so it should hold for all but about one engagement
+  in 370 (Gaussian); the objective one (the expected variance of the run's drift).
 * ``"load-mass"``: the step u M_lo g of ``controller.load_mass_uncertainty`` (issue 10).
 * in both, during payout F^_c0 follows the configured rope weight; its error
   ``cable.weight_uncertainty`` x (submerged weight per metre) x g x payout speed is a ramp r
@@ -67,6 +67,7 @@ The search holds the linearised drag at its P-only fixed point (it changes the a
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -77,7 +78,6 @@ from scipy.optimize import brentq
 
 from analysis.dimensioning_checks import tip_extremes
 from analysis.lift import (
-    FAMILY_OUTPUTS,
     LiftFamily,
     cable_load_mode,
     damping_ratio,
@@ -94,7 +94,6 @@ from analysis.tension_search import (
 )
 from analysis.transmissibility import (
     AttenuationPrediction,
-    family_sensed_response,
     predict_irregular_attenuation,
     sensing_correction,
 )
@@ -140,23 +139,6 @@ def _p_only(k_p: float, velocity_feedforward_gain: float = 0.0) -> ControllerGai
                            velocity_feedforward_gain=velocity_feedforward_gain)
 
 
-def engagement_force_error(config: Config, family: LiftFamily, gains: ControllerGains,
-                           drag_N_s_m: float, tip_spectrum: tuple[np.ndarray, np.ndarray]
-                           ) -> float:
-    """Standard error [N] of the mean cable force over ``engagement_average_s`` = T, from the
-    P-only loop's force spectrum (conservative: module docstring).
-
-    Var = int S_F(w) [sin(w T/2)/(w T/2)]^2 dw, S_F = |F_c/z_tip|^2 S_tip of the P-only loop
-    at the drag ``drag_N_s_m`` (sensing included). Where P control leaves the cable-load mode
-    growing (stiff cables, zero drag) the forced response is used, as for the attenuation.
-    """
-    w, s = tip_spectrum
-    h = family_sensed_response(config, family, gains, drag_N_s_m, w,
-                               output=FAMILY_OUTPUTS.index("F_c"))
-    x = 0.5 * w * config.controller.engagement_average_s
-    return math.sqrt(simpson(np.abs(h) ** 2 * s * np.sinc(x / math.pi) ** 2, x=w))
-
-
 def rope_weight_error_rate(config: Config, payout_speed_m_s: float) -> float:
     """The rope-weight error's rate during payout [N/s]: ``cable.weight_uncertainty`` x
     submerged weight per metre x g x |payout speed|."""
@@ -173,9 +155,11 @@ class DriftLoading:
     source : str
         ``controller.static_force_estimate``.
     step_N : float
-        Error at engagement [N]: 3 standard errors of the measured mean, or u M_lo g.
+        Error at engagement [N]: u M_lo g, or for "measured" ENGAGEMENT_COVERAGE standard
+        deviations of the recommended design's equivalent step (nan before a design: each
+        design has its own, :mod:`analysis.tension_engagement`).
     standard_error_N : float
-        The measured estimate's standard error [N] (nan for "load-mass").
+        That standard deviation [N] (nan for "load-mass", and before a design).
     ramp_N_s : float
         Rope-weight error rate during payout [N/s].
     payout_speed_m_s : float
@@ -189,19 +173,28 @@ class DriftLoading:
     payout_speed_m_s: float
 
 
-def drift_loading(config: Config, family: LiftFamily, p_only: ControllerGains,
-                  drag_N_s_m: float, tip_spectrum: tuple[np.ndarray, np.ndarray],
-                  payout_speed_m_s: float) -> DriftLoading:
-    """:class:`DriftLoading` of the configured estimate at the family's length (engaged
-    there, P-only controller ``p_only`` at the linearised drag ``drag_N_s_m``)."""
+def drift_loading(config: Config, payout_speed_m_s: float) -> DriftLoading:
+    """:class:`DriftLoading` of the configured estimate, before a design (the measured
+    estimate's error is each design's own) with the rope-weight ramp at
+    ``payout_speed_m_s``."""
     c = config.controller
     ramp = rope_weight_error_rate(config, payout_speed_m_s)
     if c.static_force_estimate == "measured":
-        sigma = engagement_force_error(config, family, p_only, drag_N_s_m, tip_spectrum)
-        return DriftLoading("measured", ENGAGEMENT_COVERAGE * sigma, sigma, ramp,
-                            payout_speed_m_s)
+        return DriftLoading("measured", math.nan, math.nan, ramp, payout_speed_m_s)
     return DriftLoading("load-mass", c.load_mass_uncertainty * config.load.mass_kg * G,
                         math.nan, ramp, payout_speed_m_s)
+
+
+def _drift_load(config: Config, loading: DriftLoading, allowance_m: float) -> DriftLoad:
+    """The search's :class:`DriftLoad`: the loading, the bounds, and the run's analysis
+    window after engagement (``sim.transient_s`` to ``sim.duration_s``, less t_e)."""
+    c, run = config.controller, config.sim
+    measured = loading.source == "measured"
+    t_e = c.engagement_average_s if measured else 0.0
+    window = (run.transient_s, run.duration_s - t_e)
+    return DriftLoad(0.0 if measured else loading.step_N, loading.ramp_N_s, allowance_m,
+                     c.load_drift_limit_m, averaging_s=t_e, coverage=ENGAGEMENT_COVERAGE,
+                     window_s=window if window[1] > window[0] else None)
 
 
 def _growth_rates(family: LiftFamily, q: np.ndarray) -> np.ndarray:
@@ -320,7 +313,13 @@ class TensionGainPoint:
         engagement's averaging (constraint "engagement loop"; inf without an averaging, nan
         when infeasible).
     attenuation_p_only, attenuation_recommended : AttenuationPrediction
-        Std-form irregular prediction without / with the recommended design (drag fixed point).
+        Std-form irregular prediction without / with the recommended design (drag fixed
+        point); with the design, what the run measures: the wave band and the engagement's
+        drift over the run's analysis window.
+    attenuation_wave_band : float
+        The recommended design's prediction of the wave band alone.
+    drift_std_m : float
+        Std of the load's drift after engagement over the analysis window [m] (search).
     attenuation_integral_only : float
         Std-form prediction of the best integral-only design (search drag; nan if none).
     integral_gain_integral_only : float
@@ -361,6 +360,8 @@ class TensionGainPoint:
     engagement_damping_recommended: float
     attenuation_p_only: AttenuationPrediction
     attenuation_recommended: AttenuationPrediction
+    attenuation_wave_band: float
+    drift_std_m: float
     attenuation_integral_only: float
     integral_gain_integral_only: float
     drift: DriftLoading
@@ -410,6 +411,8 @@ class TensionGainPoint:
             "predicted_attenuation_irregular_p_only": self.attenuation_p_only.attenuation,
             "predicted_attenuation_irregular_recommended":
                 self.attenuation_recommended.attenuation,
+            "predicted_attenuation_irregular_wave_band": self.attenuation_wave_band,
+            "engagement_drift_std_m": self.drift_std_m,
             "predicted_attenuation_irregular_integral_only": self.attenuation_integral_only,
             "tension_integral_gain_integral_only": self.integral_gain_integral_only,
             "cable_mode_pole_p_only": [self.mode_pole_p_only.real, self.mode_pole_p_only.imag],
@@ -489,7 +492,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
     p_only_gains = _p_only(k_p, velocity_feedforward_gain)
     p_only = predict_irregular_attenuation(config, lin, p_only_gains, w, s, family=family)
     if loading is None:
-        loading = drift_loading(config, family, p_only_gains, p_only.drag_N_s_m, (w, s), speed)
+        loading = drift_loading(config, speed)
     allowance = drift_allowance(config, (w, s))
     hold = dict(fixed or {})
     if c.force_reference_time_s is not None:
@@ -500,10 +503,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
         hold["k_pt"] = proportional_gain
     search = TensionSearch(family, p_only.drag_N_s_m, w, s, sensing_correction(config, base, w),
                            _noise_model(config, base), _k_i_upper_limit(family),
-                           DriftLoad(loading.step_N, loading.ramp_N_s, allowance,
-                                     c.load_drift_limit_m), fixed=hold,
-                           engagement_average_s=(c.engagement_average_s
-                                                 if loading.source == "measured" else 0.0))
+                           _drift_load(config, loading, allowance), fixed=hold)
     result = search.search()
     best, integral = result.best, result.best_integral_only
     if best is not None and integral is not None and best.k_pt > 0.0 \
@@ -518,7 +518,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
         attenuation_integral_only=math.nan if integral is None else integral.attenuation,
         integral_gain_integral_only=math.nan if integral is None else integral.k_i,
         mode_damping_integral_only=math.nan if integral is None else integral.mode_damping,
-        drift=loading, drift_allowance_m=allowance, load_drift_limit_m=c.load_drift_limit_m,
+        drift_allowance_m=allowance, load_drift_limit_m=c.load_drift_limit_m,
         grid_points=result.grid_points)
     if best is None:
         nan_pole = complex(math.nan, math.nan)
@@ -531,20 +531,27 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
             integral_leak_time_s=math.inf, mode_pole_recommended=p_mode,
             mode_damping_recommended=damping_ratio(p_mode), least_damped_pole_recommended=nan_pole,
             engagement_damping_recommended=math.nan,
-            attenuation_recommended=p_only, drift_peak_m=0.0, load_drift_peak_m=0.0,
+            attenuation_recommended=p_only, attenuation_wave_band=p_only.attenuation,
+            drift_std_m=0.0, drift=loading, drift_peak_m=0.0, load_drift_peak_m=0.0,
             drift_rate_without_remedy_m_s=0.0, attenuation_without_remedy=p_only.attenuation,
             **common)
     gains = ControllerGains(kp=k_p, tension_integral_gain=best.k_i,
                             tension_proportional_gain=best.k_pt,
                             force_reference_time_s=best.t_f, integral_leak_time_s=best.t_a,
                             velocity_feedforward_gain=velocity_feedforward_gain)
-    recommended = predict_irregular_attenuation(config, lin, gains, w, s, family=family)
+    wave_band = predict_irregular_attenuation(config, lin, gains, w, s, family=family)
+    # what the run measures: the wave band and the engagement's drift over the window
+    ratio = math.hypot(wave_band.heave_ratio, best.drift_std_m / math.sqrt(search.m0))
+    recommended = dataclasses.replace(wave_band, attenuation=1.0 - ratio, heave_ratio=ratio)
+    if loading.source == "measured":
+        loading = dataclasses.replace(loading, step_N=ENGAGEMENT_COVERAGE * best.estimate_std_N,
+                                      standard_error_N=best.estimate_std_N)
     q = search.q_of(best.k_i, best.k_pt, best.t_f, best.t_a)
     lower, upper = _stable_component(family, q, 0)
     kpt_upper = _stable_component(family, q, 1)[1] if best.k_pt > 0.0 else math.nan
     mode = cable_load_mode(family.system(gains))
     plain = search.q_of(best.k_i, best.k_pt, 1e12, 1e12)  # the plain integral, exact F_c0
-    without = float(search.attenuation(plain[None])[0])
+    without = float(search.wave_attenuation(plain[None])[0])
     return TensionGainPoint(
         status="ok", binding_constraint=None, without_binding=None,
         integral_gain_lower_limit=lower, integral_gain_upper_limit=upper,
@@ -554,7 +561,8 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
         mode_damping_recommended=damping_ratio(mode),
         least_damped_pole_recommended=_least_damped_pole(family, q),
         engagement_damping_recommended=best.engagement_damping,
-        attenuation_recommended=recommended, drift_peak_m=best.piston_peak_m,
+        attenuation_recommended=recommended, attenuation_wave_band=wave_band.attenuation,
+        drift_std_m=best.drift_std_m, drift=loading, drift_peak_m=best.piston_peak_m,
         load_drift_peak_m=best.load_peak_m,
         drift_rate_without_remedy_m_s=drift_rate(gains, loading.step_N),
         attenuation_without_remedy=without, **common)
@@ -603,21 +611,6 @@ class TensionSchedule:
         return [p.to_json_dict() for p in self.points]
 
 
-def lowering_drift_loading(config: Config, lin: ServoLinearization, k_p: float,
-                           tip_spectrum: tuple[np.ndarray, np.ndarray],
-                           velocity_feedforward_gain: float = 0.0) -> DriftLoading:
-    """The static-force error of a lowering (:func:`drift_loading`): the estimate engaged at
-    ``lowering.start_length_m`` and the rope-weight ramp at ``lowering.speed_m_s``. The step
-    of the engagement is tolerated at every knot (the remedy's transient may still be decaying
-    while the winch pays out; conservative), the ramp everywhere."""
-    family = LiftFamily(config, lin, k_p, config.lowering.start_length_m)
-    p_only_gains = _p_only(k_p, velocity_feedforward_gain)
-    w, s = tip_spectrum
-    p_only = predict_irregular_attenuation(config, lin, p_only_gains, w, s, family=family)
-    return drift_loading(config, family, p_only_gains, p_only.drag_N_s_m, tip_spectrum,
-                         config.lowering.speed_m_s)
-
-
 def tension_gain_schedule(config: Config, lin: ServoLinearization, k_p: float,
                           lengths_m: tuple[float, ...] = SCHEDULE_LENGTHS_M, *,
                           proportional_gain: float | None = None,
@@ -625,15 +618,17 @@ def tension_gain_schedule(config: Config, lin: ServoLinearization, k_p: float,
     """The tension design a lowering of ``[lowering]`` uses at a set of cable lengths (default
     10 to 3000 m).
 
-    The static-force error is the lowering's (:func:`lowering_drift_loading`: engaged at the
-    start length, the rope-weight ramp during payout). The plant takes one drift remedy per
+    The static-force error is the lowering's: the rope-weight ramp at ``lowering.speed_m_s``,
+    and the estimate's error (load-mass: the step; measured: each length's design's own
+    equivalent step, as if engaged there: the loop that runs at the start length is the one
+    designed for it). The plant takes one drift remedy per
     run, so T_f and T_a are designed with K_I, K_P at the start length (where the tension
     feedback engages) and held there at the other lengths, whose K_I, K_P are designed for
     them (configured T_f, T_a override both). ``proportional_gain=None`` recommends K_P per
     length; a number holds it fixed.
     """
     spectrum = tip_heave_spectrum(config)
-    loading = lowering_drift_loading(config, lin, k_p, spectrum, velocity_feedforward_gain)
+    loading = drift_loading(config, config.lowering.speed_m_s)
 
     def design(length: float, fixed: dict[str, float] | None = None) -> TensionGainPoint:
         return tension_design_at(config, lin, k_p, length_m=float(length),

@@ -1,8 +1,11 @@
 """The search for the best admissible tension-feedback design at one cable length.
 
 Decision variables x = (log K_I, log K_P, log T_f, log T_a) (K_P = 0 is a class of its own);
-objective the predicted irregular attenuation (std form, with the configured motion sensor and
-its noise); constraints:
+objective the predicted irregular attenuation of the run (std form, with the configured motion
+sensor and its noise): 1 - sqrt((sigma_wave^2 + sigma_drift^2) / sigma_tip^2), sigma_drift the
+std over the run's analysis window of the load's drift after the engagement (the response to a
+static-force step of the estimate's size, :meth:`TensionSearch._window_std`; the run's std
+form counts that slow motion as well as the wave band); constraints:
 
 1. ``stability margins``: the loop is stable, and stays stable when K_I is scaled by any
    factor in [1/2, 2] (K_P held) and, when K_P > 0, when K_P is (K_I held): 6 dB of gain
@@ -27,10 +30,14 @@ constraints, and the drag changes the attenuation of an admissible design (cable
 >= 0.3) by < 1e-4; the chosen design is re-evaluated with the drag fixed point of
 :mod:`analysis.transmissibility`.
 
-Drift (3, 4): a step error dF at engagement and a ramp r [N/s] of the rope-weight error during
+Drift (4, 5): a step error dF at engagement and a ramp r [N/s] of the rope-weight error during
 payout, sup_t (dF |s(t)| + r |q(t)|) with s, q the unit step and ramp responses dF_c0 -> x_p,
-z_lo in closed form (:mod:`analysis.modal`). dF and r enter only as these non-negative
-multipliers, so the admissible set can only grow when dF or r shrinks.
+z_lo in closed form (:mod:`analysis.modal`). dF is the load-mass estimate's error, or with the
+measured estimate :attr:`DriftLoad.coverage` standard deviations of each design's equivalent
+step dF_eq (:mod:`analysis.tension_engagement`: the estimate's error and the offset the
+averaging leaves, from the design's own cable-force spectrum). dF and r enter only as these
+non-negative multipliers, in the constraints and in the objective, so the admissible set can
+only grow, and the objective of every design only rise, when the given dF or r shrinks.
 
 Method, and why it finds the optimum (no monotonicity of anything in anything is assumed):
 
@@ -71,6 +78,7 @@ from scipy.integrate import simpson
 
 from analysis import modal
 from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily
+from analysis.tension_engagement import equivalent_step_kernel
 
 MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
 GAIN_MARGIN_FACTOR = 2.0  # 6 dB on each tension gain, as (6.37) for K_p
@@ -80,11 +88,12 @@ CONSTRAINTS = ("stability margins", "cable-mode damping", "engagement loop", "pi
 ENGAGEMENT_SAMPLES = 4  # frozen rates of the averaging's running mean checked, ends included
 
 _Z_TIP, _DF, _U_V = (FAMILY_INPUTS.index(x) for x in ("z_tip", "dF_c0", "u_v"))
-_Z_LO, _X_P = FAMILY_OUTPUTS.index("z_lo"), FAMILY_OUTPUTS.index("x_p")
+_Z_LO, _X_P, _F_C = (FAMILY_OUTPUTS.index(y) for y in ("z_lo", "x_p", "F_c"))
 _QUADRATURE_POINTS = 41  # Simpson nodes of the tip spectrum in the search (odd)
 _DRIFT_SAMPLES = 40  # log-spaced times of the drift responses ...
 _DRIFT_DECAYS = 12.0  # ... up to this many time constants of the slowest mode
 _DRIFT_START_S = 0.05  # ... from this time (the fast transients have not moved the piston)
+_WINDOW_SAMPLES = 49  # Simpson nodes of the drift response over the analysis window (odd)
 _CHUNK = 4096  # candidates per batched eigendecomposition
 _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
@@ -138,19 +147,33 @@ class DriftLoad:
     Attributes
     ----------
     step_N : float
-        Static-force error at engagement dF [N] (the estimate's error).
+        Static-force error at engagement dF [N] the design is given (the load-mass
+        estimate's; 0 for the measured one, whose error is each design's own).
     ramp_N_s : float
         Rate of the rope-weight error during payout r [N/s].
     piston_allowance_m : float
         Largest admissible piston excursion [m].
     load_limit_m : float
         Largest admissible load excursion [m].
+    averaging_s : float
+        T of the measured estimate's averaging (0: none). Each design then adds
+        ``coverage`` standard deviations of its equivalent step dF_eq
+        (:mod:`analysis.tension_engagement`, from its own cable-force spectrum) to ``step_N``
+        in the drift constraints, and one standard deviation in the objective.
+    coverage : float
+        Standard deviations of dF_eq the drift constraints tolerate.
+    window_s : (float, float) or None
+        The run's analysis window after engagement [s]: the objective adds the variance of
+        the drift response over it; None: the objective is the wave band alone.
     """
 
     step_N: float
     ramp_N_s: float
     piston_allowance_m: float
     load_limit_m: float
+    averaging_s: float = 0.0
+    coverage: float = 3.0
+    window_s: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -173,6 +196,12 @@ class Candidate:
     piston_peak_m, load_peak_m : float
         The drift excursions for the :class:`DriftLoad` (inf where the loop is unstable or
         the cable mode not damped: there the drift is not computed).
+    estimate_std_N : float
+        Standard deviation of the measured estimate's equivalent step dF_eq [N] (0 without
+        an averaging).
+    drift_std_m : float
+        Standard deviation of the load's drift over the analysis window [m] (in the
+        objective; 0 without a window).
     """
 
     k_i: float
@@ -189,6 +218,8 @@ class Candidate:
     engagement_damping: float
     piston_peak_m: float
     load_peak_m: float
+    estimate_std_N: float
+    drift_std_m: float
 
     @property
     def flags(self) -> tuple[bool, bool, bool, bool, bool]:
@@ -236,10 +267,12 @@ class _Batch:
     engagement_damping: np.ndarray
     piston_peak: np.ndarray
     load_peak: np.ndarray
+    estimate_std: np.ndarray
+    drift_std: np.ndarray
 
 
 _BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
-                 "piston_peak", "load_peak")
+                 "piston_peak", "load_peak", "estimate_std", "drift_std")
 
 
 def simpson_weights(x: np.ndarray) -> np.ndarray:
@@ -282,16 +315,15 @@ class TensionSearch:
     grid : SearchGrid
     fixed : dict, optional
         Coordinates held fixed (``"k_i"``, ``"k_pt"``, ``"t_f"``, ``"t_a"``).
-    engagement_average_s : float
-        T of the engagement's averaging (constraint 3); 0: no averaging (engaged from t = 0).
     """
 
     def __init__(self, family: LiftFamily, drag: float, omega: np.ndarray, density: np.ndarray,
                  correction: np.ndarray | None, noise: tuple[np.ndarray, np.ndarray] | None,
                  k_i_upper: float, drift: DriftLoad, grid: SearchGrid = GRID,
-                 fixed: dict[str, float] | None = None, engagement_average_s: float = 0.0):
+                 fixed: dict[str, float] | None = None):
         self.family, self.drag, self.drift, self.grid = family, drag, drift, grid
-        self.averaging_s = float(engagement_average_s)
+        self.averaging_s = float(drift.averaging_s)
+        self._kernels: dict[float, np.ndarray] = {}
         self.fixed = dict(fixed or {})
         omega, density = np.asarray(omega, float), np.asarray(density, float)
         # the spectrum's grid thinned to a Simpson quadrature: |T|^2 of an admissible design is
@@ -353,16 +385,24 @@ class TensionSearch:
         engaged = np.full(n, -np.inf)
         piston = np.full(n, np.inf)
         load = np.full(n, np.inf)
+        estimate = np.full(n, np.inf)
+        drift = np.full(n, np.inf)
         k = np.flatnonzero(stable)
         if k.size:
-            att[k] = self._attenuation(m, b[k])
+            d = self.drift
+            wave, force = self._wave_responses(m, b[k])
+            estimate[k] = self._estimate_std(force, q[k, 2])
+            drift[k] = self._window_std(m, b[k], d.step_N + estimate[k])
+            att[k] = 1.0 - np.sqrt((np.maximum(wave, 0.0) + drift[k] ** 2) / self.m0)
             need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
             if need.any():
                 sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
-                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]])
+                step = d.step_N + d.coverage * estimate[k[need]]
+                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
                 engaged[k[need]] = self._engagement_damping(q[k[need]])
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
-                      engagement_damping=engaged, piston_peak=piston, load_peak=load)
+                      engagement_damping=engaged, piston_peak=piston, load_peak=load,
+                      estimate_std=estimate, drift_std=drift)
 
     def _modes(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, modal.Modes]:
         """Stability, cable-load mode damping (-inf where unstable) and the modes of the
@@ -402,24 +442,63 @@ class TensionSearch:
         _, zeta, _ = self._modes(theta)
         return zeta.reshape(len(q), ENGAGEMENT_SAMPLES).min(axis=1)
 
-    def _attenuation(self, m: modal.Modes, b: np.ndarray) -> np.ndarray:
+    def _sensed(self, m: modal.Modes, b: np.ndarray, output: int) -> np.ndarray:
+        """Response of ``output`` to the crane-tip heave on the quadrature, the motion
+        sensor's correction included (N, W)."""
         fam = self.family
-        wave = modal.frequency_response(m.poles, m.residues(b[..., _Z_TIP], fam.c[_Z_LO]),
-                                        fam.d[_Z_LO, _Z_TIP], self.omega)
-        if self.correction is not None or self.noise is not None:
-            spool_residues = m.residues(b[..., _U_V], fam.c[_Z_LO])
+        h = modal.frequency_response(m.poles, m.residues(b[..., _Z_TIP], fam.c[output]),
+                                     fam.d[output, _Z_TIP], self.omega)
         if self.correction is not None:
-            wave = wave + modal.frequency_response(m.poles, spool_residues,
-                                                   fam.d[_Z_LO, _U_V], self.omega) * self.correction
-        variance = np.abs(wave) ** 2 @ self.weights
-        if self.noise is not None:
-            spool = modal.frequency_response(m.poles, spool_residues, fam.d[_Z_LO, _U_V],
-                                             self.noise[0])
-            variance = variance + np.abs(spool) ** 2 @ self.noise[1]
-        return 1.0 - np.sqrt(np.maximum(variance, 0.0) / self.m0)
+            h = h + modal.frequency_response(m.poles, m.residues(b[..., _U_V], fam.c[output]),
+                                             fam.d[output, _U_V], self.omega) * self.correction
+        return h
 
-    def _drift_peaks(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """sup_t (dF |s(t)| + r |q(t)|) of x_p and z_lo on log-spaced times up to
+    def _wave_responses(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The load's wave-band variance [m^2] (noise included) and the cable force's
+        response to the tip heave on the quadrature (N, W) [N/m] (None without an
+        averaging: not needed)."""
+        fam = self.family
+        variance = np.abs(self._sensed(m, b, _Z_LO)) ** 2 @ self.weights
+        if self.noise is not None:
+            spool = modal.frequency_response(m.poles, m.residues(b[..., _U_V], fam.c[_Z_LO]),
+                                             fam.d[_Z_LO, _U_V], self.noise[0])
+            variance = variance + np.abs(spool) ** 2 @ self.noise[1]
+        force = self._sensed(m, b, _F_C) if self.averaging_s > 0.0 else None
+        return variance, force
+
+    def _kernel(self, t_f: float) -> np.ndarray:
+        """|G|^2 of the equivalent step on the quadrature for T_f (cached per value)."""
+        if t_f not in self._kernels:
+            self._kernels[t_f] = equivalent_step_kernel(self.omega, self.averaging_s, t_f)
+        return self._kernels[t_f]
+
+    def _estimate_std(self, force: np.ndarray | None, r_f: np.ndarray) -> np.ndarray:
+        """Standard deviation [N] of each design's equivalent step dF_eq: int S_F |G|^2 with
+        S_F = |F_c/z_tip|^2 S_tip of the design's own loop (the one that runs during the
+        averaging; module :mod:`analysis.tension_engagement`); 0 without an averaging."""
+        if force is None:
+            return np.zeros(len(r_f))
+        values, inverse = np.unique(1.0 / r_f, return_inverse=True)
+        kernels = np.array([self._kernel(float(v)) for v in values])[inverse]
+        return np.sqrt(np.sum(np.abs(force) ** 2 * kernels * self.weights, axis=-1))
+
+    def _window_std(self, m: modal.Modes, b: np.ndarray, offset_N: np.ndarray) -> np.ndarray:
+        """Standard deviation [m] of the load's drift over the analysis window: ``offset_N``
+        (N,) times the std over the window of the unit-step response dF_c0 -> z_lo (its
+        mean removed, as the run's std form does); 0 without a window."""
+        window = self.drift.window_s
+        if window is None:
+            return np.zeros(len(offset_N))
+        t = np.linspace(window[0], window[1], _WINDOW_SAMPLES)
+        w = simpson_weights(t) / (window[1] - window[0])
+        s = modal.step_response(m.poles, m.residues(b[..., _DF], self.family.c[_Z_LO]), 0.0, t)
+        mean = s @ w
+        return np.abs(offset_N) * np.sqrt(np.maximum(s ** 2 @ w - mean ** 2, 0.0))
+
+    def _drift_peaks(self, m: modal.Modes, b: np.ndarray,
+                     step_N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """sup_t (dF |s(t)| + r |q(t)|) of x_p and z_lo, dF = ``step_N`` (N,), on log-spaced
+        times up to
         :data:`_DRIFT_DECAYS` time constants of the slowest mode (the modal sums of
         :mod:`analysis.modal`, the exponentials shared by both outputs and both inputs)."""
         d = self.drift
@@ -433,11 +512,23 @@ class TensionSearch:
         peaks = []
         for output in (_X_P, _Z_LO):
             res = m.residues(b[..., _DF], self.family.c[output])[:, None, :]
-            excursion = d.step_N * np.abs(np.sum(first * res, axis=-1).real)
+            excursion = step_N[:, None] * np.abs(np.sum(first * res, axis=-1).real)
             if second is not None:
                 excursion = excursion + d.ramp_N_s * np.abs(np.sum(second * res, axis=-1).real)
             peaks.append(excursion.max(axis=-1))
         return peaks[0], peaks[1]
+
+    def wave_attenuation(self, q: np.ndarray) -> np.ndarray:
+        """The wave band's attenuation alone (no engagement drift) at the points q (N, 4)
+        (-inf where the loop is unstable)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+        stable, _, m = self._modes(theta)
+        out = np.full(len(q), -np.inf)
+        if stable.any():
+            wave, _ = self._wave_responses(m, self.family.b_matrix(theta)[stable])
+            out[stable] = 1.0 - np.sqrt(np.maximum(wave, 0.0) / self.m0)
+        return out
 
     def attenuation(self, q: np.ndarray) -> np.ndarray:
         """The objective at the points q (..., 4) (-inf where the loop is unstable)."""
@@ -481,10 +572,12 @@ class TensionSearch:
                           piston_ok=bool(p <= d.piston_allowance_m),
                           load_ok=bool(lo <= d.load_limit_m), mode_damping=float(z),
                           engagement_damping=float(ze), piston_peak_m=float(p),
-                          load_peak_m=float(lo))
-                for q, att, ok, z, ze, p, lo in zip(batch.q, batch.attenuation, margins,
-                                                    batch.mode_damping, batch.engagement_damping,
-                                                    batch.piston_peak, batch.load_peak)]
+                          load_peak_m=float(lo), estimate_std_N=float(se),
+                          drift_std_m=float(sd))
+                for q, att, ok, z, ze, p, lo, se, sd in zip(
+                    batch.q, batch.attenuation, margins, batch.mode_damping,
+                    batch.engagement_damping, batch.piston_peak, batch.load_peak,
+                    batch.estimate_std, batch.drift_std)]
 
     def evaluate(self, q: np.ndarray) -> list[Candidate]:
         """Every constraint and the objective at the points q (N, 4)."""
@@ -588,6 +681,7 @@ class TensionSearch:
                 again = self._batch(batch.q[idx])
                 batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
                 batch.engagement_damping[idx] = again.engagement_damping
+                batch.estimate_std[idx], batch.drift_std[idx] = again.estimate_std, again.drift_std
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
             idx = idx[np.all(flags[:, 1:prefix], axis=1)]
             for i in idx:  # the margins, best first, until enough are found
