@@ -14,11 +14,13 @@ import math
 import control as ct
 import numpy as np
 import pytest
+from scipy.integrate import simpson
 
 import analysis
 import sim
 from analysis.controller_resolution import resolve_controller
 from analysis.lift import LiftFamily, lift_system, tension_block
+from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import DRIFT_BAND_FRACTION, drift_rate, tension_design_at
 from analysis.tension_search import DriftLoad, TensionSearch
@@ -113,24 +115,32 @@ def test_remedy_transient_of_the_plant_matches_the_linear_peak(baseline):
     assert abs(x_p[-1]) < 0.05 * linear_peak  # decayed after 16 T
 
 
-def test_design_is_limited_by_the_load_drift_bound(baseline):
-    """Issue 14: with the measured estimate (3 standard errors of the 60 s P-only mean, ~16 N
-    at 500 m) the load-drift bound is what limits the design at 500 m: the recommended design
-    sits at it (within 1 %), the piston well inside its allowance."""
+def test_measured_estimate_design_counts_the_engagement_drift_in_its_prediction(baseline):
+    """Issue 14 (b): with the measured estimate the design's error is its own loop's
+    equivalent step (analysis.tension_engagement; the tension feedback runs during the
+    averaging, so a few N where the P-only mean was off by ~16 N), the drift bounds hold at
+    3 standard deviations, and the prediction is what the run's std form measures: the wave
+    band and the drift over the analysis window, sigma^2 = sigma_wave^2 + sigma_drift^2."""
     lin = linearize_servo(baseline)
     k_p = analysis.proportional_gain_6db(baseline)
     point = tension_design_at(baseline, lin, k_p, length_m=500.0)
     assert point.status == "ok"
-    assert point.drift.standard_error_N == pytest.approx(16.0, rel=0.2)  # issue: ~15 N
-    assert point.load_drift_peak_m == pytest.approx(point.load_drift_limit_m, rel=0.01)
+    assert 0.0 < point.drift.standard_error_N < 5.0
+    assert point.drift.step_N == pytest.approx(3.0 * point.drift.standard_error_N)
     assert point.load_drift_peak_m <= point.load_drift_limit_m
     assert point.drift_peak_m <= point.drift_allowance_m
     assert point.drift_rate_without_remedy_m_s == pytest.approx(
         -point.integral_gain_recommended * point.drift.step_N)
     stroke = baseline.active.stroke_m
     assert point.drift_allowance_m <= (0.5 - DRIFT_BAND_FRACTION) * stroke
+    w, density = tip_heave_spectrum(baseline)
+    tip_variance = simpson(density, x=w)
+    assert point.drift_std_m > 0.0
+    assert (1.0 - point.attenuation_recommended.attenuation) ** 2 == pytest.approx(
+        (1.0 - point.attenuation_wave_band) ** 2 + point.drift_std_m ** 2 / tip_variance,
+        rel=1e-9)
     # the remedy costs attenuation at low frequency, and is stated
-    assert point.attenuation_without_remedy >= point.attenuation_recommended.attenuation - 1e-3
+    assert point.attenuation_without_remedy >= point.attenuation_wave_band - 1e-3
     assert point.attenuation_recommended.attenuation >= 0.995  # issue 14, section 3
 
 

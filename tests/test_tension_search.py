@@ -90,16 +90,16 @@ def baseline_500():
 
 
 def _search_like(config, lin, k_p, point) -> TensionSearch:
-    """A search with the design's model (same drag, loading, allowance) to evaluate points."""
-    from analysis.tension_feedback import _k_i_upper_limit
-    from analysis.tension_search import DriftLoad
+    """A search with the design's model (same drag, loading, allowance, analysis window) to
+    evaluate points."""
+    from analysis.tension_feedback import _drift_load, _k_i_upper_limit, drift_loading
 
     w, s = tip_heave_spectrum(config)
     family = LiftFamily(config, lin, k_p, point.length_m)
+    loading = drift_loading(config, config.winch.speed_m_s)
     return TensionSearch(family, point.attenuation_p_only.drag_N_s_m, w, s, None, None,
                          _k_i_upper_limit(family),
-                         DriftLoad(point.drift.step_N, point.drift.ramp_N_s,
-                                   point.drift_allowance_m, point.load_drift_limit_m))
+                         _drift_load(config, loading, point.drift_allowance_m))
 
 
 def test_recommended_design_meets_every_constraint_exactly(baseline_500):
