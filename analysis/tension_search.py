@@ -93,7 +93,6 @@ _QUADRATURE_POINTS = 41  # Simpson nodes of the tip spectrum in the search (odd)
 _DRIFT_SAMPLES = 40  # log-spaced times of the drift responses ...
 _DRIFT_DECAYS = 12.0  # ... up to this many time constants of the slowest mode
 _DRIFT_START_S = 0.05  # ... from this time (the fast transients have not moved the piston)
-_WINDOW_SAMPLES = 49  # Simpson nodes of the drift response over the analysis window (odd)
 _CHUNK = 4096  # candidates per batched eigendecomposition
 _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
@@ -399,7 +398,7 @@ class TensionSearch:
                 sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
                 step = d.step_N + d.coverage * estimate[k[need]]
                 piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
-                engaged[k[need]] = self._engagement_damping(q[k[need]])
+                engaged[k[need]] = self._engagement_damping(q[k[need]], zeta[k[need]])
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
                       engagement_damping=engaged, piston_peak=piston, load_peak=load,
                       estimate_std=estimate, drift_std=drift)
@@ -430,17 +429,25 @@ class TensionSearch:
         k = np.arange(ENGAGEMENT_SAMPLES) / (ENGAGEMENT_SAMPLES - 1)
         return (1.0 / self.averaging_s) * (self.averaging_s / t_0[:, None]) ** k
 
-    def _engagement_damping(self, q: np.ndarray) -> np.ndarray:
+    def _engagement_damping(self, q: np.ndarray, own_damping: np.ndarray) -> np.ndarray:
         """Least cable-load mode damping of the averaging loop (constraint 3) of the designs q
-        (N, 4): -inf where unstable, inf without an averaging."""
+        (N, 4) whose own cable-mode damping is ``own_damping``: -inf where unstable, inf
+        without an averaging. With T_f <= T the last rate is the design's own 1/T_f (known);
+        with T_f > T every rate is 1/T (one member)."""
         if self.averaging_s <= 0.0:
             return np.full(len(q), np.inf)
         rates = self.engagement_rates(q)
-        frozen = np.repeat(q[:, None, :], ENGAGEMENT_SAMPLES, axis=1)
-        frozen[:, :, 2] = rates
-        theta = np.concatenate([frozen.reshape(-1, 4), np.zeros((frozen.size // 4, 1))], axis=1)
-        _, zeta, _ = self._modes(theta)
-        return zeta.reshape(len(q), ENGAGEMENT_SAMPLES).min(axis=1)
+        own = 1.0 / q[:, 2] <= self.averaging_s
+        rows = [np.repeat(np.flatnonzero(own), ENGAGEMENT_SAMPLES - 1), np.flatnonzero(~own)]
+        cols = [np.tile(np.arange(ENGAGEMENT_SAMPLES - 1), int(own.sum())),
+                np.zeros(int((~own).sum()), dtype=int)]
+        row, col = np.concatenate(rows), np.concatenate(cols)
+        frozen = q[row].copy()
+        frozen[:, 2] = rates[row, col]
+        _, zeta, _ = self._modes(np.concatenate([frozen, np.zeros((len(row), 1))], axis=1))
+        least = np.where(own, own_damping, np.inf)
+        np.minimum.at(least, row, zeta)
+        return least
 
     def _sensed(self, m: modal.Modes, b: np.ndarray, output: int) -> np.ndarray:
         """Response of ``output`` to the crane-tip heave on the quadrature, the motion
@@ -483,17 +490,36 @@ class TensionSearch:
         return np.sqrt(np.sum(np.abs(force) ** 2 * kernels * self.weights, axis=-1))
 
     def _window_std(self, m: modal.Modes, b: np.ndarray, offset_N: np.ndarray) -> np.ndarray:
-        """Standard deviation [m] of the load's drift over the analysis window: ``offset_N``
-        (N,) times the std over the window of the unit-step response dF_c0 -> z_lo (its
-        mean removed, as the run's std form does); 0 without a window."""
+        """Standard deviation [m] of the load's drift over the analysis window [t_a, t_b]:
+        ``offset_N`` (N,) times the std over the window of the unit-step response
+        dF_c0 -> z_lo (its mean removed, as the run's std form does); 0 without a window.
+
+        In closed form: the step response is s(t) = c + sum_i a_i e^{l_i t}, a_i = r_i / l_i,
+        c = -sum_i a_i (real), so its window mean and mean square are sums of
+        E(mu) = int_{t_a}^{t_b} e^{mu t} dt / (t_b - t_a) over mu = l_i and l_i + conj(l_j)
+        (Re mu < 0: every pole stable)."""
         window = self.drift.window_s
         if window is None:
             return np.zeros(len(offset_N))
-        t = np.linspace(window[0], window[1], _WINDOW_SAMPLES)
-        w = simpson_weights(t) / (window[1] - window[0])
-        s = modal.step_response(m.poles, m.residues(b[..., _DF], self.family.c[_Z_LO]), 0.0, t)
-        mean = s @ w
-        return np.abs(offset_N) * np.sqrt(np.maximum(s ** 2 @ w - mean ** 2, 0.0))
+        t_a, t_b = window
+        span = t_b - t_a
+
+        def mean_exp(mu: np.ndarray) -> np.ndarray:
+            return np.exp(mu * t_a) * np.expm1(mu * span) / (mu * span)
+
+        a = m.residues(b[..., _DF], self.family.c[_Z_LO]) / m.poles
+        c = -np.sum(a, axis=-1).real
+        # only the modes still alive in the window matter (e^{l t_a} > e^-40): the slowest
+        # `alive` of each design, the others' terms set to 0
+        alive = max(int(np.max(np.sum(m.poles.real * t_a > -40.0, axis=-1), initial=0)), 1)
+        slow = np.argsort(-m.poles.real, axis=-1)[:, :alive]
+        lam = np.take_along_axis(m.poles, slow, axis=-1)
+        a = np.where(lam.real * t_a > -40.0, np.take_along_axis(a, slow, axis=-1), 0.0)
+        mean = c + np.sum(a * mean_exp(lam), axis=-1).real
+        pair = mean_exp(lam[:, :, None] + np.conj(lam[:, None, :]))
+        square = (c ** 2 + 2.0 * c * (mean - c)
+                  + np.einsum("ni,nj,nij->n", a, np.conj(a), pair).real)
+        return np.abs(offset_N) * np.sqrt(np.maximum(square - mean ** 2, 0.0))
 
     def _drift_peaks(self, m: modal.Modes, b: np.ndarray,
                      step_N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -107,3 +107,25 @@ def test_the_averaging_loop_is_the_family_frozen_at_the_running_means_rates():
     assert candidate.engagement_damping >= MIN_CABLE_MODE_DAMPING
     p_only = np.linalg.eigvals(family.a_matrix(np.array([0.0, 0.0, 1.0, 0.5, 0.0])))
     assert np.max(p_only.real) > 1.0  # +1.25 1/s
+
+
+def test_the_window_std_of_the_drift_is_the_sampled_one():
+    """The objective's drift term: the closed-form std over the analysis window of the
+    unit-step response dF_c0 -> z_lo (modal sums, only the modes alive in the window) equals
+    the std of the response sampled densely (analysis.modal.step_response), to 0.2 %."""
+    from analysis import modal
+    from analysis.tension_search import _DF, _Z_LO
+
+    config = load_config()
+    family = LiftFamily(config, linearize_servo(config), resolved_position_gain(config), 500.0)
+    w = np.linspace(0.2, 2.0, 41)
+    search = TensionSearch(family, 0.0, w, np.ones_like(w), None, None, 1e-3,
+                           DriftLoad(0.0, 0.0, 1.0, 1.0, window_s=(60.0, 540.0)))
+    q = search.q_of([1e-4, 6.5e-5, 1e-5], 0.0, [8.0, 140.0, 2.0], [512.0, 8.0, 2.0])
+    theta = np.concatenate([q, np.zeros((3, 1))], axis=1)
+    _, _, m = search._modes(theta)
+    b = family.b_matrix(theta)
+    closed = search._window_std(m, b, np.ones(3))
+    t = np.linspace(60.0, 540.0, 20_001)
+    sampled = modal.step_response(m.poles, m.residues(b[..., _DF], family.c[_Z_LO]), 0.0, t)
+    assert closed == pytest.approx(sampled.std(axis=1), rel=2e-3)
