@@ -802,9 +802,11 @@ class TensionSearch:
                                 best_integral_only=refined[0], binding_constraint=None,
                                 best_without_binding=None, grid_points=len(grid.q))
         # nothing admissible: every grid point meeting the margins and the damping now has its
-        # drift; the first constraint that empties the set (on the grid) is binding
+        # drift; the first constraint that empties the set (on the grid) is binding. Grid
+        # points meeting them all fail the margins on their full sampling (the grid checks
+        # its neighbours only): then the margins are binding
         prefix = np.cumprod(self._prefix_flags(grid, margins & grid.stable), axis=1).astype(bool)
-        k = next(k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any())
+        k = next((k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any()), 0)
         without = None
         if k > 0:
             fine_stage(k)

@@ -338,13 +338,14 @@ class ControllerConfig:
                                              "absent = the tension design's recommended T_a",
                                              gt=0.0, le=1e5, optional=True)
     static_force_estimate: str = key("", "where the static force F^_c0 the tension feedback "
-                                     "subtracts comes from: measured = the mean cable force "
-                                     "over engagement_average_s of P-only operation before "
-                                     "the tension feedback engages (bumpless); load-mass = "
+                                     "subtracts comes from: measured = the running mean of the "
+                                     "measured cable force, on which the tension feedback runs "
+                                     "from t = 0, until it engages after engagement_average_s "
+                                     "(bumpless); load-mass = "
                                      "from load_mass_estimate_kg, with load_mass_uncertainty "
                                      "its tolerated error", choices=("measured", "load-mass"))
-    engagement_average_s: float = key("s", "P-only averaging time of the measured static "
-                                      "force before the tension feedback engages", gt=0.0,
+    engagement_average_s: float = key("s", "averaging time of the measured static force "
+                                      "before the tension feedback engages", gt=0.0,
                                       le=3600.0)
     load_drift_limit_m: float = key("m", "largest slow excursion of the load after engagement "
                                     "or a static-force error that the tension design accepts "
@@ -925,7 +926,7 @@ def _check_consistency(c: Config) -> None:
 
 
 def check_engagement_fits(c: Config) -> None:
-    """A run whose tension feedback engages after a P-only averaging phase (``controller.
+    """A run whose tension feedback engages after an averaging phase (``controller.
     static_force_estimate = "measured"``) must hold an analysis window after it: the window
     starts ``sim.transient_s`` after the engagement at ``controller.engagement_average_s``.
 
@@ -942,7 +943,7 @@ def check_engagement_fits(c: Config) -> None:
                           f"expected >= {need:g} [s] with tension feedback and "
                           "controller.static_force_estimate = \"measured\": it engages after "
                           f"controller.engagement_average_s = {c.controller.engagement_average_s:g}"
-                          f" s of P-only operation and the analysis window starts sim.transient_s"
+                          f" s of averaging and the analysis window starts sim.transient_s"
                           f" = {c.sim.transient_s:g} s later (or a shorter one of those, or "
                           "static_force_estimate = \"load-mass\")")
 

@@ -76,8 +76,9 @@ class ControllerGains:
     velocity_feedforward_gain : float
         K_v [m of spool per m/s of reference velocity]; 0 = no feedforward.
     static_force_estimate : str
-        Where F^_c0 comes from: ``"measured"`` (the mean P-only cable force over
-        ``engagement_average_s`` before the tension feedback engages) or ``"load-mass"``
+        Where F^_c0 comes from: ``"measured"`` (the running mean of the measured cable force
+        over ``engagement_average_s``, the tension feedback running on it, before it engages)
+        or ``"load-mass"``
         (``controller.load_mass_estimate_kg``).
     engagement_average_s : float
         The averaging time of the measured estimate [s].

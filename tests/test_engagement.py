@@ -257,8 +257,8 @@ def test_baseline_engagement_stays_within_both_drift_bounds():
     """Issue 14 §3 baseline (500 m, measured estimate, the controller's load mass 5 % off):
     predicted irregular attenuation >= 99.5 %; in the 600 s run the engagement measures the
     static force (the belief does not matter) and its transient stays within the piston
-    allowance and the load's 0.1 m (measured: error 1.2 N, piston 0.018 m of 0.89 m, load
-    0.014 m)."""
+    allowance and the load's 0.1 m (measured: error 2.0 N, piston 0.011 m of 0.89 m, load
+    0.001 m)."""
     point, m = _baseline_run(500.0, 600.0)
     assert point.attenuation_recommended.attenuation >= 0.995
     assert abs(m.static_force_estimate_error_N) < point.drift.step_N
@@ -268,16 +268,13 @@ def test_baseline_engagement_stays_within_both_drift_bounds():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "finding: the 600 s run gives 98.75 % in its window (120-600 s) against 99.70 % predicted "
-    "(97.73 % with the former P-only averaging): at t_e the running mean's rate 1/t_e gives "
-    "way to the remedy's 1/T_f and the load's slow mode takes a ~10 mm offset that decays "
-    "with T_a = 512 s inside the window (99.25 % with T_a = 32 s); the design's objective does "
-    "not count this transient yet"))
 def test_baseline_nonlinear_run_within_half_a_point_of_the_prediction():
-    """Issue 14 §3: the nonlinear 600 s run within 0.5 point of the predicted attenuation."""
+    """Issue 14 §3: the nonlinear 600 s run within 0.5 point of the predicted attenuation,
+    which counts the engagement's drift over the run's window (measured: 99.52 % against
+    99.51 % predicted; the former objective, the wave band alone, recommended T_a = 512 s:
+    99.70 % predicted, 98.75 % run)."""
     point, m = _baseline_run(500.0, 600.0)
-    assert m.attenuation >= point.attenuation_recommended.attenuation - 0.005
+    assert abs(m.attenuation - point.attenuation_recommended.attenuation) <= 0.005
 
 
 @pytest.mark.slow

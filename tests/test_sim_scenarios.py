@@ -132,10 +132,9 @@ def test_irregular_tension_feedback_damps_the_cable_load_mode(length_m):
     is no longer excited, the run is stable and the attenuation is no worse than P alone.
 
     On 10 m the P loop alone is unstable (its cable-load pole at +1.25 1/s: the mode grows
-    e-fold in 0.8 s), so no P-only engagement phase can measure the static force there: the
-    run engages from t = 0 on the believed (here the true) load mass, as the thesis does."""
-    engaged_at_start = {"controller.static_force_estimate": "load-mass"} if length_m < 50 else {}
-    _, fb = run(**tension_feedback(length_m), **engaged_at_start)
+    e-fold in 0.8 s); the measured estimate's averaging runs the tension feedback, so it
+    measures the static force there too."""
+    _, fb = run(**tension_feedback(length_m))
     _, p_only = run(**{"cable.length_m": length_m})
     assert fb.stable and not fb.has_event("cable_load_mode")
     assert fb.cable_load_mode_share < 0.2
