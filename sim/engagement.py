@@ -1,10 +1,10 @@
 """The engagement of the tension feedback: when it happens and the slow transient it leaves.
 
-With ``controller.static_force_estimate = "measured"`` a run with tension feedback starts
-P-only: for ``controller.engagement_average_s`` = T the controller averages the measured cable
-force less the payout part of its set point (so that the mean, taken during a payout, is the
-static force of t = 0), then engages with F^_c0 = that mean, bumpless
-(:func:`sim.components.controller.engage`). :func:`engagement_time` puts t_e on the output
+With ``controller.static_force_estimate = "measured"`` a run with tension feedback runs it from
+t = 0 on a running mean of the measured cable force less the payout part of its set point (so
+that the mean, taken during a payout, is the static force of t = 0); after
+``controller.engagement_average_s`` = T it engages with F^_c0 = that mean, bumpless
+(:mod:`sim.components.controller`). :func:`engagement_time` puts t_e on the output
 grid (and so on an integration step of either path: the fixed step divides the output
 interval); with ``"load-mass"`` the tension feedback is engaged from t = 0 with the believed
 static force (t_e = 0). The analysis window of such a run starts ``sim.transient_s`` after t_e.

@@ -91,10 +91,12 @@ NOT_COMPARED = frozenset({"wall_time_s", "files"})  # machine load, paths
 
 # Iterative results: (pattern on the key path, relative tolerance, why)
 SEARCHED: tuple[tuple[str, float, str], ...] = (
-    (r"predicted_attenuation_irregular_(recommended|integral_only|without_remedy)", 1e-4,
-     "attenuation at the searched gains: first order in the gain at a constraint boundary"),
-    (r"tension_|recommended|integral_only|without_remedy|drift_peak|drift_rate|gain_table",
-     5e-3, "tension-gain search: bounded searches to 1e-3 in log(gain), Brent roots"),
+    (r"predicted_attenuation_irregular_(recommended|integral_only|without_remedy|wave_band)",
+     1e-4, "attenuation at the searched gains: first order in the gain at a constraint boundary"),
+    (r"tension_|recommended|integral_only|without_remedy|drift_peak|drift_rate|gain_table"
+     r"|engagement_drift|static_force_(standard_)?error",
+     5e-3, "tension-gain search: bounded searches to 1e-3 in log(gain), Brent roots; the "
+     "estimate's error and the drift are the searched design's"),
     (r"predicted_attenuation|cable_mode|drag", 1e-5,
      "linearised drag: Brent fixed point to rtol 1e-6"),
     (r"K_p_limit_from_poles|resonance_length", 1e-9, "Brent root to rtol 1e-12"),
