@@ -167,19 +167,22 @@ def test_scheduled_gains_stable_where_fixed_end_depth_gains_fail():
 
 
 def test_drift_limited_gains_are_admissible_at_every_depth(baseline):
-    """With the drift criterion of issue 10 (the default) the recommended K_I is set by the
-    mass-error transient, not by the cable: it is nearly the same at every length and below
-    the short cables' upper stability limit, so the 3000 m gains are stable at 50 m too, and
+    """With the drift criterion of issue 10 and the remedy designed at the start length and
+    held, the recommended K_I beyond the start is nearly the same at every length (within
+    10 %: the drift and the remedy, not the cable, set it) and, like the start's, below the
+    short cables' upper stability limit, so the end length's gains are stable at 50 m too, and
     both gain modes keep every window of a lowering stable."""
     config = _short(baseline)
     lin = linearize_servo(config)
     kp = proportional_gain_for_margin(lin)
+    upper_50 = tension_gain_limits(config, lin, kp, length_m=50.0)[1]
     fixed_gains, table = lowering_gains(lowering_config(config), "fixed")
-    assert fixed_gains.tension_integral_gain < tension_gain_limits(config, lin, kp,
-                                                                   length_m=50.0)[1]
+    assert fixed_gains.tension_integral_gain < upper_50
     _, table = lowering_gains(lowering_config(config), "scheduled")
     k_i = np.array(table.integral_gains)
-    assert k_i.max() / k_i.min() < 1.1
+    beyond = k_i[np.array(table.lengths_m) > lowering_config(config).lowering.start_length_m]
+    assert beyond.max() / beyond.min() < 1.1
+    assert k_i.max() < upper_50
     for mode in ("scheduled", "fixed"):
         run = lowering_run(config, mode)
         assert run.stable and all(w.stable for w in run.windows), mode
