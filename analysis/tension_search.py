@@ -381,7 +381,7 @@ class TensionSearch:
         stable, zeta, m = self._modes(theta)
         n = len(q)
         att = np.full(n, -np.inf)
-        engaged = np.full(n, -np.inf)
+        engaged = np.full(n, np.nan)  # constraint 3 is checked last (_ranked, evaluate)
         piston = np.full(n, np.inf)
         load = np.full(n, np.inf)
         estimate = np.full(n, np.inf)
@@ -398,7 +398,6 @@ class TensionSearch:
                 sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
                 step = d.step_N + d.coverage * estimate[k[need]]
                 piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
-                engaged[k[need]] = self._engagement_damping(q[k[need]], zeta[k[need]])
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
                       engagement_damping=engaged, piston_peak=piston, load_peak=load,
                       estimate_std=estimate, drift_std=drift)
@@ -449,29 +448,40 @@ class TensionSearch:
         np.minimum.at(least, row, zeta)
         return least
 
-    def _sensed(self, m: modal.Modes, b: np.ndarray, output: int) -> np.ndarray:
-        """Response of ``output`` to the crane-tip heave on the quadrature, the motion
-        sensor's correction included (N, W)."""
+    def _sensed(self, m: modal.Modes, b: np.ndarray, outputs: tuple[int, ...]
+                ) -> list[np.ndarray]:
+        """Responses of ``outputs`` to the crane-tip heave on the quadrature, the motion
+        sensor's correction included (N, W each): the modal sums of
+        :func:`analysis.modal.frequency_response` with the resolvent 1/(jw - l_i) shared by
+        every path."""
         fam = self.family
-        h = modal.frequency_response(m.poles, m.residues(b[..., _Z_TIP], fam.c[output]),
-                                     fam.d[output, _Z_TIP], self.omega)
-        if self.correction is not None:
-            h = h + modal.frequency_response(m.poles, m.residues(b[..., _U_V], fam.c[output]),
-                                             fam.d[output, _U_V], self.omega) * self.correction
-        return h
+        resolvent = 1.0 / (1j * self.omega[None, :, None] - m.poles[:, None, :])
+
+        def path(output: int, source: int) -> np.ndarray:
+            residues = m.residues(b[..., source], fam.c[output])
+            return np.einsum("nwi,ni->nw", resolvent, residues) + fam.d[output, source]
+
+        out = []
+        for output in outputs:
+            h = path(output, _Z_TIP)
+            if self.correction is not None:
+                h = h + path(output, _U_V) * self.correction
+            out.append(h)
+        return out
 
     def _wave_responses(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The load's wave-band variance [m^2] (noise included) and the cable force's
         response to the tip heave on the quadrature (N, W) [N/m] (None without an
         averaging: not needed)."""
         fam = self.family
-        variance = np.abs(self._sensed(m, b, _Z_LO)) ** 2 @ self.weights
+        measured = self.averaging_s > 0.0
+        responses = self._sensed(m, b, (_Z_LO, _F_C) if measured else (_Z_LO,))
+        variance = np.abs(responses[0]) ** 2 @ self.weights
         if self.noise is not None:
             spool = modal.frequency_response(m.poles, m.residues(b[..., _U_V], fam.c[_Z_LO]),
                                              fam.d[_Z_LO, _U_V], self.noise[0])
             variance = variance + np.abs(spool) ** 2 @ self.noise[1]
-        force = self._sensed(m, b, _F_C) if self.averaging_s > 0.0 else None
-        return variance, force
+        return variance, responses[1] if measured else None
 
     def _kernel(self, t_f: float) -> np.ndarray:
         """|G|^2 of the equivalent step on the quadrature for T_f (cached per value)."""
@@ -608,7 +618,16 @@ class TensionSearch:
     def evaluate(self, q: np.ndarray) -> list[Candidate]:
         """Every constraint and the objective at the points q (N, 4)."""
         q = np.atleast_2d(np.asarray(q, float))
-        return self._candidates(self._batch(q), self.margins(q))
+        batch = self._batch(q)
+        self._check_engagement(batch, np.flatnonzero(batch.stable))
+        return self._candidates(batch, self.margins(q))
+
+    def _check_engagement(self, batch: _Batch, index: np.ndarray) -> None:
+        """Constraint 3 for the candidates ``index`` of ``batch`` not yet checked, in place."""
+        index = index[np.isnan(batch.engagement_damping[index])]
+        if index.size:
+            batch.engagement_damping[index] = self._engagement_damping(
+                batch.q[index], batch.mode_damping[index])
 
     # --- the search ----------------------------------------------------------------------
 
@@ -694,22 +713,25 @@ class TensionSearch:
         ``prefix`` constraints and beat ``better_than``, best first. The costly constraints
         are checked last and only for the candidates that could be chosen, in order of
         attenuation: the drift (when not ``drift_known``: computed here, in chunks, and
-        stored in ``batch``) and the margins."""
+        stored in ``batch``), the averaging loop and the margins."""
         damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
         ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
         index = index[ok]
         order = index[np.argsort(-batch.attenuation[index], kind="stable")]
         found: list[Candidate] = []
-        chunk = 64 if not drift_known and prefix > 2 else max(count, 1)
+        chunk = 64 if not drift_known and prefix > 2 else 16
         for start in range(0, len(order), chunk):
             idx = order[start:start + chunk]
             if not drift_known and prefix > 2:
                 again = self._batch(batch.q[idx])
                 batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
-                batch.engagement_damping[idx] = again.engagement_damping
                 batch.estimate_std[idx], batch.drift_std[idx] = again.estimate_std, again.drift_std
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
-            idx = idx[np.all(flags[:, 1:prefix], axis=1)]
+            others = [c for c in range(1, prefix) if c != 2]  # constraint 3 is checked below
+            idx = idx[np.all(flags[:, others], axis=1)]
+            if prefix > 2:  # the averaging loop, batched over the chunk
+                self._check_engagement(batch, idx)
+                idx = idx[batch.engagement_damping[idx] >= MIN_CABLE_MODE_DAMPING]
             for i in idx:  # the margins, best first, until enough are found
                 part = _Batch(*(getattr(batch, f)[i:i + 1] for f in _BATCH_FIELDS))
                 (c,) = self._candidates(part, self.margins(part.q))
@@ -805,6 +827,8 @@ class TensionSearch:
         # drift; the first constraint that empties the set (on the grid) is binding. Grid
         # points meeting them all fail the margins on their full sampling (the grid checks
         # its neighbours only): then the margins are binding
+        damped = margins & grid.stable & (grid.mode_damping >= MIN_CABLE_MODE_DAMPING)
+        self._check_engagement(grid, np.flatnonzero(damped))
         prefix = np.cumprod(self._prefix_flags(grid, margins & grid.stable), axis=1).astype(bool)
         k = next((k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any()), 0)
         without = None
