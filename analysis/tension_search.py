@@ -94,6 +94,7 @@ _DRIFT_SAMPLES = 40  # log-spaced times of the drift responses ...
 _DRIFT_DECAYS = 12.0  # ... up to this many time constants of the slowest mode
 _DRIFT_START_S = 0.05  # ... from this time (the fast transients have not moved the piston)
 _CHUNK = 4096  # candidates per batched eigendecomposition
+_ALIVE_LOG = math.log(1e-6)  # a mode decayed below this at the window's start is left out
 _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
 
@@ -519,12 +520,14 @@ class TensionSearch:
 
         a = m.residues(b[..., _DF], self.family.c[_Z_LO]) / m.poles
         c = -np.sum(a, axis=-1).real
-        # only the modes still alive in the window matter (e^{l t_a} > e^-40): the slowest
-        # `alive` of each design, the others' terms set to 0
-        alive = max(int(np.max(np.sum(m.poles.real * t_a > -40.0, axis=-1), initial=0)), 1)
+        # only the modes still alive in the window matter (e^{Re l t_a} > 1e-6: a mode
+        # decayed below it adds < 1e-6 of its residue): the slowest `alive` of each design,
+        # the others' terms set to 0
+        live = m.poles.real * t_a > _ALIVE_LOG
+        alive = max(int(np.max(np.sum(live, axis=-1), initial=0)), 1)
         slow = np.argsort(-m.poles.real, axis=-1)[:, :alive]
         lam = np.take_along_axis(m.poles, slow, axis=-1)
-        a = np.where(lam.real * t_a > -40.0, np.take_along_axis(a, slow, axis=-1), 0.0)
+        a = np.where(lam.real * t_a > _ALIVE_LOG, np.take_along_axis(a, slow, axis=-1), 0.0)
         mean = c + np.sum(a * mean_exp(lam), axis=-1).real
         pair = mean_exp(lam[:, :, None] + np.conj(lam[:, None, :]))
         square = (c ** 2 + 2.0 * c * (mean - c)
