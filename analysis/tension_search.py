@@ -1,8 +1,11 @@
 """The search for the best admissible tension-feedback design at one cable length.
 
 Decision variables x = (log K_I, log K_P, log T_f, log T_a) (K_P = 0 is a class of its own);
-objective the predicted irregular attenuation (std form, with the configured motion sensor and
-its noise); constraints:
+objective the predicted irregular attenuation of the run (std form, with the configured motion
+sensor and its noise): 1 - sqrt((sigma_wave^2 + sigma_drift^2) / sigma_tip^2), sigma_drift the
+std over the run's analysis window of the load's drift after the engagement (the response to a
+static-force step of the estimate's size, :meth:`TensionSearch._window_std`; the run's std
+form counts that slow motion as well as the wave band); constraints:
 
 1. ``stability margins``: the loop is stable, and stays stable when K_I is scaled by any
    factor in [1/2, 2] (K_P held) and, when K_P > 0, when K_P is (K_I held): 6 dB of gain
@@ -11,19 +14,30 @@ its noise); constraints:
    whole segment is sampled, at the factors 2^(k/2), k = -2..2 (:func:`margin_factors`).
 2. ``cable-mode damping``: the cable-load mode (the pole in which the load states participate
    most) has a damping ratio >= :data:`MIN_CABLE_MODE_DAMPING`.
-3. ``piston drift``: the piston's excursion after the static-force estimate's error stays
+3. ``engagement loop``: with the measured estimate, the loop that runs while the engagement
+   averages the static force (:mod:`sim.components.controller`: the design's gains, the
+   tracked static force following F_c at the running mean's rate 1/max(t, T_0), T_0 =
+   min(T_f, T)) is stable with the cable-load mode damped >= the same floor, frozen at the
+   rates 1/t it passes through, t in [T_0, T] (:data:`ENGAGEMENT_SAMPLES` rates, a factor
+   <= (T/T_0)^(1/3) apart); T = ``controller.engagement_average_s``. A P-only averaging would
+   leave short cables' cable-load mode growing.
+4. ``piston drift``: the piston's excursion after the static-force estimate's error stays
    within the drift allowance (half stroke less the 3-hour extreme piston travel and a band).
-4. ``load drift``: the load's excursion stays within ``controller.load_drift_limit_m``.
+5. ``load drift``: the load's excursion stays within ``controller.load_drift_limit_m``.
 
 Objective and constraints are evaluated at zero drag: the conservative side for the
 constraints, and the drag changes the attenuation of an admissible design (cable-mode damping
 >= 0.3) by < 1e-4; the chosen design is re-evaluated with the drag fixed point of
 :mod:`analysis.transmissibility`.
 
-Drift (3, 4): a step error dF at engagement and a ramp r [N/s] of the rope-weight error during
+Drift (4, 5): a step error dF at engagement and a ramp r [N/s] of the rope-weight error during
 payout, sup_t (dF |s(t)| + r |q(t)|) with s, q the unit step and ramp responses dF_c0 -> x_p,
-z_lo in closed form (:mod:`analysis.modal`). dF and r enter only as these non-negative
-multipliers, so the admissible set can only grow when dF or r shrinks.
+z_lo in closed form (:mod:`analysis.modal`). dF is the load-mass estimate's error, or with the
+measured estimate :attr:`DriftLoad.coverage` standard deviations of each design's equivalent
+step dF_eq (:mod:`analysis.tension_engagement`: the estimate's error and the offset the
+averaging leaves, from the design's own cable-force spectrum). dF and r enter only as these
+non-negative multipliers, in the constraints and in the objective, so the admissible set can
+only grow, and the objective of every design only rise, when the given dF or r shrinks.
 
 Method, and why it finds the optimum (no monotonicity of anything in anything is assumed):
 
@@ -64,19 +78,23 @@ from scipy.integrate import simpson
 
 from analysis import modal
 from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily
+from analysis.tension_engagement import equivalent_step_kernel
 
 MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
 GAIN_MARGIN_FACTOR = 2.0  # 6 dB on each tension gain, as (6.37) for K_p
 MARGIN_SAMPLES = 2  # the segment [g/2, 2 g] is checked at 2^(k/MARGIN_SAMPLES), |k| <= this
-CONSTRAINTS = ("stability margins", "cable-mode damping", "piston drift", "load drift")
+CONSTRAINTS = ("stability margins", "cable-mode damping", "engagement loop", "piston drift",
+               "load drift")
+ENGAGEMENT_SAMPLES = 4  # frozen rates of the averaging's running mean checked, ends included
 
 _Z_TIP, _DF, _U_V = (FAMILY_INPUTS.index(x) for x in ("z_tip", "dF_c0", "u_v"))
-_Z_LO, _X_P = FAMILY_OUTPUTS.index("z_lo"), FAMILY_OUTPUTS.index("x_p")
+_Z_LO, _X_P, _F_C = (FAMILY_OUTPUTS.index(y) for y in ("z_lo", "x_p", "F_c"))
 _QUADRATURE_POINTS = 41  # Simpson nodes of the tip spectrum in the search (odd)
 _DRIFT_SAMPLES = 40  # log-spaced times of the drift responses ...
 _DRIFT_DECAYS = 12.0  # ... up to this many time constants of the slowest mode
 _DRIFT_START_S = 0.05  # ... from this time (the fast transients have not moved the piston)
 _CHUNK = 4096  # candidates per batched eigendecomposition
+_ALIVE_LOG = math.log(1e-6)  # a mode decayed below this at the window's start is left out
 _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
 
@@ -129,19 +147,33 @@ class DriftLoad:
     Attributes
     ----------
     step_N : float
-        Static-force error at engagement dF [N] (the estimate's error).
+        Static-force error at engagement dF [N] the design is given (the load-mass
+        estimate's; 0 for the measured one, whose error is each design's own).
     ramp_N_s : float
         Rate of the rope-weight error during payout r [N/s].
     piston_allowance_m : float
         Largest admissible piston excursion [m].
     load_limit_m : float
         Largest admissible load excursion [m].
+    averaging_s : float
+        T of the measured estimate's averaging (0: none). Each design then adds
+        ``coverage`` standard deviations of its equivalent step dF_eq
+        (:mod:`analysis.tension_engagement`, from its own cable-force spectrum) to ``step_N``
+        in the drift constraints, and one standard deviation in the objective.
+    coverage : float
+        Standard deviations of dF_eq the drift constraints tolerate.
+    window_s : (float, float) or None
+        The run's analysis window after engagement [s]: the objective adds the variance of
+        the drift response over it; None: the objective is the wave band alone.
     """
 
     step_N: float
     ramp_N_s: float
     piston_allowance_m: float
     load_limit_m: float
+    averaging_s: float = 0.0
+    coverage: float = 3.0
+    window_s: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -154,13 +186,22 @@ class Candidate:
         K_I [m/(N s)], K_P [m/N], T_f, T_a [s].
     attenuation : float
         The objective (std form; -inf where the loop is unstable).
-    stable_margins, damping_ok, piston_ok, load_ok : bool
+    stable_margins, damping_ok, engagement_ok, piston_ok, load_ok : bool
         The constraints (:data:`CONSTRAINTS`).
     mode_damping : float
         Damping ratio of the cable-load mode.
+    engagement_damping : float
+        The least damping ratio of the cable-load mode during the engagement's averaging
+        (-inf: unstable there, or not computed; inf: no averaging).
     piston_peak_m, load_peak_m : float
         The drift excursions for the :class:`DriftLoad` (inf where the loop is unstable or
         the cable mode not damped: there the drift is not computed).
+    estimate_std_N : float
+        Standard deviation of the measured estimate's equivalent step dF_eq [N] (0 without
+        an averaging).
+    drift_std_m : float
+        Standard deviation of the load's drift over the analysis window [m] (in the
+        objective; 0 without a window).
     """
 
     k_i: float
@@ -170,15 +211,20 @@ class Candidate:
     attenuation: float
     stable_margins: bool
     damping_ok: bool
+    engagement_ok: bool
     piston_ok: bool
     load_ok: bool
     mode_damping: float
+    engagement_damping: float
     piston_peak_m: float
     load_peak_m: float
+    estimate_std_N: float
+    drift_std_m: float
 
     @property
-    def flags(self) -> tuple[bool, bool, bool, bool]:
-        return self.stable_margins, self.damping_ok, self.piston_ok, self.load_ok
+    def flags(self) -> tuple[bool, bool, bool, bool, bool]:
+        return (self.stable_margins, self.damping_ok, self.engagement_ok, self.piston_ok,
+                self.load_ok)
 
     @property
     def admissible(self) -> bool:
@@ -218,8 +264,15 @@ class _Batch:
     stable: np.ndarray
     attenuation: np.ndarray
     mode_damping: np.ndarray
+    engagement_damping: np.ndarray
     piston_peak: np.ndarray
     load_peak: np.ndarray
+    estimate_std: np.ndarray
+    drift_std: np.ndarray
+
+
+_BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
+                 "piston_peak", "load_peak", "estimate_std", "drift_std")
 
 
 def simpson_weights(x: np.ndarray) -> np.ndarray:
@@ -269,6 +322,8 @@ class TensionSearch:
                  k_i_upper: float, drift: DriftLoad, grid: SearchGrid = GRID,
                  fixed: dict[str, float] | None = None):
         self.family, self.drag, self.drift, self.grid = family, drag, drift, grid
+        self.averaging_s = float(drift.averaging_s)
+        self._kernels: dict[float, np.ndarray] = {}
         self.fixed = dict(fixed or {})
         omega, density = np.asarray(omega, float), np.asarray(density, float)
         # the spectrum's grid thinned to a Simpson quadrature: |T|^2 of an admissible design is
@@ -317,57 +372,172 @@ class TensionSearch:
         if len(out) == 1:
             return out[0]
         return _Batch(*(np.concatenate([getattr(b, f) for b in out]) for f in
-                        ("q", "stable", "attenuation", "mode_damping", "piston_peak", "load_peak")))
+                        _BATCH_FIELDS))
 
     def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
         self.evaluations += len(q)
         fam = self.family
         theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
-        a, b = fam.a_matrix(theta), fam.b_matrix(theta)
-        poles, right = np.linalg.eig(a)
-        stable = np.all(poles.real < 0.0, axis=-1)
+        b = fam.b_matrix(theta)
+        stable, zeta, m = self._modes(theta)
         n = len(q)
         att = np.full(n, -np.inf)
-        zeta = np.full(n, -np.inf)
+        engaged = np.full(n, np.nan)  # constraint 3 is checked last (_ranked, evaluate)
         piston = np.full(n, np.inf)
         load = np.full(n, np.inf)
+        estimate = np.full(n, np.inf)
+        drift = np.full(n, np.inf)
         k = np.flatnonzero(stable)
         if k.size:
-            poles, right, b = poles[k], right[k], b[k]
-            try:
-                left = np.linalg.inv(right)
-            except np.linalg.LinAlgError:  # a defective member: solve one by one
-                left = np.array([np.linalg.pinv(v) for v in right])
-            m = modal.Modes(poles=poles, right=right, left=left)
-            weight = np.where(poles.imag < 0.0, -np.inf, m.participation(fam.load_states))
-            mode = np.take_along_axis(poles, np.argmax(weight, axis=-1)[:, None], -1)[:, 0]
-            zeta[k] = -mode.real / np.maximum(np.abs(mode), 1e-300)
-            att[k] = self._attenuation(m, b)
+            d = self.drift
+            wave, force = self._wave_responses(m, b[k])
+            estimate[k] = self._estimate_std(force, q[k, 2])
+            drift[k] = self._window_std(m, b[k], d.step_N + estimate[k])
+            att[k] = 1.0 - np.sqrt((np.maximum(wave, 0.0) + drift[k] ** 2) / self.m0)
             need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
             if need.any():
-                sub = modal.Modes(poles=poles[need], right=right[need], left=left[need])
-                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[need])
+                sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
+                step = d.step_N + d.coverage * estimate[k[need]]
+                piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
-                      piston_peak=piston, load_peak=load)
+                      engagement_damping=engaged, piston_peak=piston, load_peak=load,
+                      estimate_std=estimate, drift_std=drift)
 
-    def _attenuation(self, m: modal.Modes, b: np.ndarray) -> np.ndarray:
+    def _modes(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, modal.Modes]:
+        """Stability, cable-load mode damping (-inf where unstable) and the modes of the
+        stable members of the family at theta (N, 5)."""
+        poles, right = np.linalg.eig(self.family.a_matrix(theta))
+        stable = np.all(poles.real < 0.0, axis=-1)
+        zeta = np.full(len(theta), -np.inf)
+        k = np.flatnonzero(stable)
+        poles, right = poles[k], right[k]
+        try:
+            left = np.linalg.inv(right)
+        except np.linalg.LinAlgError:  # a defective member: solve one by one
+            left = np.array([np.linalg.pinv(v) for v in right])
+        m = modal.Modes(poles=poles, right=right, left=left)
+        if k.size:
+            weight = np.where(poles.imag < 0.0, -np.inf, m.participation(self.family.load_states))
+            mode = np.take_along_axis(poles, np.argmax(weight, axis=-1)[:, None], -1)[:, 0]
+            zeta[k] = -mode.real / np.maximum(np.abs(mode), 1e-300)
+        return stable, zeta, m
+
+    def engagement_rates(self, q: np.ndarray) -> np.ndarray:
+        """The running mean's rates 1/t, t from T down to T_0 = min(T_f, T) (constraint 3), at
+        which the averaging loop of each design q (N, 4) is checked (N, ENGAGEMENT_SAMPLES)."""
+        t_0 = np.minimum(1.0 / q[:, 2], self.averaging_s)
+        k = np.arange(ENGAGEMENT_SAMPLES) / (ENGAGEMENT_SAMPLES - 1)
+        return (1.0 / self.averaging_s) * (self.averaging_s / t_0[:, None]) ** k
+
+    def _engagement_damping(self, q: np.ndarray, own_damping: np.ndarray) -> np.ndarray:
+        """Least cable-load mode damping of the averaging loop (constraint 3) of the designs q
+        (N, 4) whose own cable-mode damping is ``own_damping``: -inf where unstable, inf
+        without an averaging. With T_f <= T the last rate is the design's own 1/T_f (known);
+        with T_f > T every rate is 1/T (one member)."""
+        if self.averaging_s <= 0.0:
+            return np.full(len(q), np.inf)
+        rates = self.engagement_rates(q)
+        own = 1.0 / q[:, 2] <= self.averaging_s
+        rows = [np.repeat(np.flatnonzero(own), ENGAGEMENT_SAMPLES - 1), np.flatnonzero(~own)]
+        cols = [np.tile(np.arange(ENGAGEMENT_SAMPLES - 1), int(own.sum())),
+                np.zeros(int((~own).sum()), dtype=int)]
+        row, col = np.concatenate(rows), np.concatenate(cols)
+        frozen = q[row].copy()
+        frozen[:, 2] = rates[row, col]
+        _, zeta, _ = self._modes(np.concatenate([frozen, np.zeros((len(row), 1))], axis=1))
+        least = np.where(own, own_damping, np.inf)
+        np.minimum.at(least, row, zeta)
+        return least
+
+    def _sensed(self, m: modal.Modes, b: np.ndarray, outputs: tuple[int, ...]
+                ) -> list[np.ndarray]:
+        """Responses of ``outputs`` to the crane-tip heave on the quadrature, the motion
+        sensor's correction included (N, W each): the modal sums of
+        :func:`analysis.modal.frequency_response` with the resolvent 1/(jw - l_i) shared by
+        every path."""
         fam = self.family
-        wave = modal.frequency_response(m.poles, m.residues(b[..., _Z_TIP], fam.c[_Z_LO]),
-                                        fam.d[_Z_LO, _Z_TIP], self.omega)
-        if self.correction is not None or self.noise is not None:
-            spool_residues = m.residues(b[..., _U_V], fam.c[_Z_LO])
-        if self.correction is not None:
-            wave = wave + modal.frequency_response(m.poles, spool_residues,
-                                                   fam.d[_Z_LO, _U_V], self.omega) * self.correction
-        variance = np.abs(wave) ** 2 @ self.weights
-        if self.noise is not None:
-            spool = modal.frequency_response(m.poles, spool_residues, fam.d[_Z_LO, _U_V],
-                                             self.noise[0])
-            variance = variance + np.abs(spool) ** 2 @ self.noise[1]
-        return 1.0 - np.sqrt(np.maximum(variance, 0.0) / self.m0)
+        resolvent = 1.0 / (1j * self.omega[None, :, None] - m.poles[:, None, :])
 
-    def _drift_peaks(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """sup_t (dF |s(t)| + r |q(t)|) of x_p and z_lo on log-spaced times up to
+        def path(output: int, source: int) -> np.ndarray:
+            residues = m.residues(b[..., source], fam.c[output])
+            return np.einsum("nwi,ni->nw", resolvent, residues) + fam.d[output, source]
+
+        out = []
+        for output in outputs:
+            h = path(output, _Z_TIP)
+            if self.correction is not None:
+                h = h + path(output, _U_V) * self.correction
+            out.append(h)
+        return out
+
+    def _wave_responses(self, m: modal.Modes, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The load's wave-band variance [m^2] (noise included) and the cable force's
+        response to the tip heave on the quadrature (N, W) [N/m] (None without an
+        averaging: not needed)."""
+        fam = self.family
+        measured = self.averaging_s > 0.0
+        responses = self._sensed(m, b, (_Z_LO, _F_C) if measured else (_Z_LO,))
+        variance = np.abs(responses[0]) ** 2 @ self.weights
+        if self.noise is not None:
+            spool = modal.frequency_response(m.poles, m.residues(b[..., _U_V], fam.c[_Z_LO]),
+                                             fam.d[_Z_LO, _U_V], self.noise[0])
+            variance = variance + np.abs(spool) ** 2 @ self.noise[1]
+        return variance, responses[1] if measured else None
+
+    def _kernel(self, t_f: float) -> np.ndarray:
+        """|G|^2 of the equivalent step on the quadrature for T_f (cached per value)."""
+        if t_f not in self._kernels:
+            self._kernels[t_f] = equivalent_step_kernel(self.omega, self.averaging_s, t_f)
+        return self._kernels[t_f]
+
+    def _estimate_std(self, force: np.ndarray | None, r_f: np.ndarray) -> np.ndarray:
+        """Standard deviation [N] of each design's equivalent step dF_eq: int S_F |G|^2 with
+        S_F = |F_c/z_tip|^2 S_tip of the design's own loop (the one that runs during the
+        averaging; module :mod:`analysis.tension_engagement`); 0 without an averaging."""
+        if force is None:
+            return np.zeros(len(r_f))
+        values, inverse = np.unique(1.0 / r_f, return_inverse=True)
+        kernels = np.array([self._kernel(float(v)) for v in values])[inverse]
+        return np.sqrt(np.sum(np.abs(force) ** 2 * kernels * self.weights, axis=-1))
+
+    def _window_std(self, m: modal.Modes, b: np.ndarray, offset_N: np.ndarray) -> np.ndarray:
+        """Standard deviation [m] of the load's drift over the analysis window [t_a, t_b]:
+        ``offset_N`` (N,) times the std over the window of the unit-step response
+        dF_c0 -> z_lo (its mean removed, as the run's std form does); 0 without a window.
+
+        In closed form: the step response is s(t) = c + sum_i a_i e^{l_i t}, a_i = r_i / l_i,
+        c = -sum_i a_i (real), so its window mean and mean square are sums of
+        E(mu) = int_{t_a}^{t_b} e^{mu t} dt / (t_b - t_a) over mu = l_i and l_i + conj(l_j)
+        (Re mu < 0: every pole stable)."""
+        window = self.drift.window_s
+        if window is None:
+            return np.zeros(len(offset_N))
+        t_a, t_b = window
+        span = t_b - t_a
+
+        def mean_exp(mu: np.ndarray) -> np.ndarray:
+            return np.exp(mu * t_a) * np.expm1(mu * span) / (mu * span)
+
+        a = m.residues(b[..., _DF], self.family.c[_Z_LO]) / m.poles
+        c = -np.sum(a, axis=-1).real
+        # only the modes still alive in the window matter (e^{Re l t_a} > 1e-6: a mode
+        # decayed below it adds < 1e-6 of its residue): the slowest `alive` of each design,
+        # the others' terms set to 0
+        live = m.poles.real * t_a > _ALIVE_LOG
+        alive = max(int(np.max(np.sum(live, axis=-1), initial=0)), 1)
+        slow = np.argsort(-m.poles.real, axis=-1)[:, :alive]
+        lam = np.take_along_axis(m.poles, slow, axis=-1)
+        a = np.where(lam.real * t_a > _ALIVE_LOG, np.take_along_axis(a, slow, axis=-1), 0.0)
+        mean = c + np.sum(a * mean_exp(lam), axis=-1).real
+        pair = mean_exp(lam[:, :, None] + np.conj(lam[:, None, :]))
+        square = (c ** 2 + 2.0 * c * (mean - c)
+                  + np.einsum("ni,nj,nij->n", a, np.conj(a), pair).real)
+        return np.abs(offset_N) * np.sqrt(np.maximum(square - mean ** 2, 0.0))
+
+    def _drift_peaks(self, m: modal.Modes, b: np.ndarray,
+                     step_N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """sup_t (dF |s(t)| + r |q(t)|) of x_p and z_lo, dF = ``step_N`` (N,), on log-spaced
+        times up to
         :data:`_DRIFT_DECAYS` time constants of the slowest mode (the modal sums of
         :mod:`analysis.modal`, the exponentials shared by both outputs and both inputs)."""
         d = self.drift
@@ -381,11 +551,23 @@ class TensionSearch:
         peaks = []
         for output in (_X_P, _Z_LO):
             res = m.residues(b[..., _DF], self.family.c[output])[:, None, :]
-            excursion = d.step_N * np.abs(np.sum(first * res, axis=-1).real)
+            excursion = step_N[:, None] * np.abs(np.sum(first * res, axis=-1).real)
             if second is not None:
                 excursion = excursion + d.ramp_N_s * np.abs(np.sum(second * res, axis=-1).real)
             peaks.append(excursion.max(axis=-1))
         return peaks[0], peaks[1]
+
+    def wave_attenuation(self, q: np.ndarray) -> np.ndarray:
+        """The wave band's attenuation alone (no engagement drift) at the points q (N, 4)
+        (-inf where the loop is unstable)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+        stable, _, m = self._modes(theta)
+        out = np.full(len(q), -np.inf)
+        if stable.any():
+            wave, _ = self._wave_responses(m, self.family.b_matrix(theta)[stable])
+            out[stable] = 1.0 - np.sqrt(np.maximum(wave, 0.0) / self.m0)
+        return out
 
     def attenuation(self, q: np.ndarray) -> np.ndarray:
         """The objective at the points q (..., 4) (-inf where the loop is unstable)."""
@@ -425,24 +607,38 @@ class TensionSearch:
         return [Candidate(k_i=float(q[0]), k_pt=float(q[1]), t_f=float(1.0 / q[2]),
                           t_a=float(1.0 / q[3]), attenuation=float(att), stable_margins=bool(ok),
                           damping_ok=bool(z >= MIN_CABLE_MODE_DAMPING),
+                          engagement_ok=bool(ze >= MIN_CABLE_MODE_DAMPING),
                           piston_ok=bool(p <= d.piston_allowance_m),
                           load_ok=bool(lo <= d.load_limit_m), mode_damping=float(z),
-                          piston_peak_m=float(p), load_peak_m=float(lo))
-                for q, att, ok, z, p, lo in zip(batch.q, batch.attenuation, margins,
-                                                batch.mode_damping, batch.piston_peak,
-                                                batch.load_peak)]
+                          engagement_damping=float(ze), piston_peak_m=float(p),
+                          load_peak_m=float(lo), estimate_std_N=float(se),
+                          drift_std_m=float(sd))
+                for q, att, ok, z, ze, p, lo, se, sd in zip(
+                    batch.q, batch.attenuation, margins, batch.mode_damping,
+                    batch.engagement_damping, batch.piston_peak, batch.load_peak,
+                    batch.estimate_std, batch.drift_std)]
 
     def evaluate(self, q: np.ndarray) -> list[Candidate]:
         """Every constraint and the objective at the points q (N, 4)."""
         q = np.atleast_2d(np.asarray(q, float))
-        return self._candidates(self._batch(q), self.margins(q))
+        batch = self._batch(q)
+        self._check_engagement(batch, np.flatnonzero(batch.stable))
+        return self._candidates(batch, self.margins(q))
+
+    def _check_engagement(self, batch: _Batch, index: np.ndarray) -> None:
+        """Constraint 3 for the candidates ``index`` of ``batch`` not yet checked, in place."""
+        index = index[np.isnan(batch.engagement_damping[index])]
+        if index.size:
+            batch.engagement_damping[index] = self._engagement_damping(
+                batch.q[index], batch.mode_damping[index])
 
     # --- the search ----------------------------------------------------------------------
 
     def _prefix_flags(self, batch: _Batch, margins: np.ndarray) -> np.ndarray:
-        """(N, 4) bools: the constraints of :data:`CONSTRAINTS` in order."""
+        """(N, 5) bools: the constraints of :data:`CONSTRAINTS` in order."""
         d = self.drift
         return np.column_stack([margins, batch.mode_damping >= MIN_CABLE_MODE_DAMPING,
+                                batch.engagement_damping >= MIN_CABLE_MODE_DAMPING,
                                 batch.piston_peak <= d.piston_allowance_m,
                                 batch.load_peak <= d.load_limit_m])
 
@@ -490,9 +686,7 @@ class TensionSearch:
         keep = np.zeros(stable.shape, dtype=bool)
         keep[inner] = True
         sel = keep.reshape(-1)
-        points = _Batch(*(getattr(batch, name)[sel].copy() for name in
-                          ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                           "load_peak")))
+        points = _Batch(*(getattr(batch, name)[sel].copy() for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 
     def _fine_axes(self, around: Candidate) -> dict[str, np.ndarray]:
@@ -522,24 +716,27 @@ class TensionSearch:
         ``prefix`` constraints and beat ``better_than``, best first. The costly constraints
         are checked last and only for the candidates that could be chosen, in order of
         attenuation: the drift (when not ``drift_known``: computed here, in chunks, and
-        stored in ``batch``) and the margins."""
+        stored in ``batch``), the averaging loop and the margins."""
         damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
         ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
         index = index[ok]
         order = index[np.argsort(-batch.attenuation[index], kind="stable")]
         found: list[Candidate] = []
-        chunk = 64 if not drift_known and prefix > 2 else max(count, 1)
+        chunk = 64 if not drift_known and prefix > 2 else 16
         for start in range(0, len(order), chunk):
             idx = order[start:start + chunk]
             if not drift_known and prefix > 2:
                 again = self._batch(batch.q[idx])
                 batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
+                batch.estimate_std[idx], batch.drift_std[idx] = again.estimate_std, again.drift_std
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
-            idx = idx[np.all(flags[:, 1:prefix], axis=1)]
+            others = [c for c in range(1, prefix) if c != 2]  # constraint 3 is checked below
+            idx = idx[np.all(flags[:, others], axis=1)]
+            if prefix > 2:  # the averaging loop, batched over the chunk
+                self._check_engagement(batch, idx)
+                idx = idx[batch.engagement_damping[idx] >= MIN_CABLE_MODE_DAMPING]
             for i in idx:  # the margins, best first, until enough are found
-                part = _Batch(*(getattr(batch, f)[i:i + 1] for f in
-                                ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                                 "load_peak")))
+                part = _Batch(*(getattr(batch, f)[i:i + 1] for f in _BATCH_FIELDS))
                 (c,) = self._candidates(part, self.margins(part.q))
                 if c.stable_margins:
                     found.append(c)
@@ -601,9 +798,8 @@ class TensionSearch:
         def pooled() -> tuple[_Batch, np.ndarray]:
             if len(stages) == 1:
                 return stages[0]
-            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages]) for name in
-                             ("q", "stable", "attenuation", "mode_damping", "piston_peak",
-                              "load_peak"))),
+            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
+                             for name in _BATCH_FIELDS)),
                     np.concatenate([m for _, m in stages]))
 
         def starts(k: int) -> list[list[Candidate]]:
@@ -631,9 +827,13 @@ class TensionSearch:
                                 best_integral_only=refined[0], binding_constraint=None,
                                 best_without_binding=None, grid_points=len(grid.q))
         # nothing admissible: every grid point meeting the margins and the damping now has its
-        # drift; the first constraint that empties the set (on the grid) is binding
+        # drift; the first constraint that empties the set (on the grid) is binding. Grid
+        # points meeting them all fail the margins on their full sampling (the grid checks
+        # its neighbours only): then the margins are binding
+        damped = margins & grid.stable & (grid.mode_damping >= MIN_CABLE_MODE_DAMPING)
+        self._check_engagement(grid, np.flatnonzero(damped))
         prefix = np.cumprod(self._prefix_flags(grid, margins & grid.stable), axis=1).astype(bool)
-        k = next(k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any())
+        k = next((k for k in range(len(CONSTRAINTS)) if not prefix[:, k].any()), 0)
         without = None
         if k > 0:
             fine_stage(k)

@@ -140,7 +140,7 @@ def plant_parameters(config: Config, gains: ControllerGains, equilibrium: Equili
     equilibrium : Equilibrium
         ``sim.equilibrium.static_equilibrium(config, gains)`` (the cable geometry's reference).
     engagement_time_s : float
-        t_e, when the tension feedback engages after its P-only engagement phase
+        t_e, when the tension feedback engages after its averaging phase
         (:func:`sim.engagement.engagement_time`); 0 = engaged from t = 0.
 
     Returns
@@ -201,7 +201,6 @@ def present_states(params: np.ndarray) -> np.ndarray:
     """Which states can move (bool vector in :data:`STATES` order): those of an absent heave
     filter or spool dynamics stay constant, and the reference path leaves them out of the
     integration so that they do not dilute solve_ivp's RMS error norm; so does the
-    engagement's mode (changed only by its reset) and, without an engagement phase, its sum
-    (each state's declared ``moves``)."""
+    engagement's mode (changed only by its reset) (each state's declared ``moves``)."""
     p = params[0]
     return np.array([bool(state_.moves(p)) for state_ in _STATES], dtype=bool)
