@@ -155,15 +155,24 @@ def test_both_integrators_engage_alike():
     assert ref.engagement_time_s == fixed.engagement_time_s == pytest.approx(10.0)
     i_e = int(round(10.0 * BASE.sim.output_rate_hz))
     estimate = fixed.series["static_force_estimate_N"]
-    assert ref.series["static_force_estimate_N"][i_e] == pytest.approx(estimate[i_e], abs=0.05)
+    # 2 N (2e-6 of F_c0), far below the estimate's own error that the design tolerates (its
+    # standard error of the mean, 1-20 N): the piston's Karnopp stick-slip (section 6.3)
+    # chatters differently on the two paths and leaves ~1 N in the mean force, at any step
+    # (measured: 0.4 N at dt_s = 2 ms, 0.5 N at 0.5 ms against solve_ivp at rtol 1e-10)
+    assert ref.series["static_force_estimate_N"][i_e] == pytest.approx(estimate[i_e], abs=2.0)
     assert estimate[i_e] != estimate[i_e - 1]  # the sample at t_e is the engaged one
-    # the load to 1e-5 m; the piston's stick-slip (Karnopp friction, section 6.3) chatters
-    # differently on the two paths at the 1 mm level, its slow transient agrees
+    # the load to 0.1 mm; the piston's stick-slip (Karnopp friction, section 6.3) chatters
+    # differently on the two paths at the 1 mm level (measured 3e-5 m on the load), its slow
+    # transient agrees
     np.testing.assert_allclose(ref.series["load_position_m"], fixed.series["load_position_m"],
-                               rtol=0, atol=1e-5)
+                               rtol=0, atol=1e-4)
     a, b = compute_metrics(fixed), compute_metrics(ref)
-    assert b.engagement_piston_peak_m == pytest.approx(a.engagement_piston_peak_m, rel=1e-3)
-    assert b.engagement_load_drift_m == pytest.approx(a.engagement_load_drift_m, rel=1e-3)
+    # the transient's peaks to 1 % (the chatter: measured 0.1 %) with a floor of 0.1 mm, the
+    # load's tens of micrometres here (the bound it is judged against: 0.1 m)
+    assert b.engagement_piston_peak_m == pytest.approx(a.engagement_piston_peak_m, rel=1e-2,
+                                                       abs=1e-4)
+    assert b.engagement_load_drift_m == pytest.approx(a.engagement_load_drift_m, rel=1e-2,
+                                                      abs=1e-4)
 
 
 def test_load_mass_runs_engage_at_t_0_and_keep_the_window():
