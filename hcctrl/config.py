@@ -431,8 +431,6 @@ class SensorConfig:
     sample_time_s: float = key("s", "MRU output interval (the noise sample time)", gt=0.0,
                                le=1.0)
     seed: int = key("", "seed of the measurement-noise realisation", ge=0)
-    force_lag_s: float = key("s", "time constant of the load cell's first-order lag on the "
-                             "measured cable force, 0 = none", ge=0.0, le=100.0)
 
 
 @dataclass(frozen=True, kw_only=True)

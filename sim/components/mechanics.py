@@ -161,8 +161,6 @@ def cable(t: float, x: np.record, p: np.record, z_tip: float, dx: np.record,
     sig.winch_payout_m = payout
     sig.cable_length_m = length
     sig.cable_force_N = f_c
-    lag = p.force_lag_s  # the load cell: T_l F_m' = F_c - F_m
-    dx.force_measured_N = (f_c - x.force_measured_N) / lag if lag > 0.0 else 0.0
     return Cable(payout, v_w, a_w, length, elongation, f_c)
 
 
@@ -248,7 +246,6 @@ def mechanics_parameters(point: OperatingPoint, gains: ControllerGains) -> dict[
         payout_max_m=(math.inf if config.winch.stop_length_m is None
                       else abs(config.winch.stop_length_m - cable.length_m)),
         winch_ramp_s=config.winch.ramp_s,
-        force_lag_s=config.sensor.force_lag_s,
     )
 
 
@@ -283,7 +280,6 @@ MECHANICS = Declaration(
         # winch stop (a lowering)
         real("payout_max_m", "|payout| at which the winch stops (inf = never)"),
         real("winch_ramp_s", "speed ramp at the start and the stop"),
-        real("force_lag_s", "load-cell lag T_l, 0 = none"),
     ),
     parameter_values=mechanics_parameters,
     states=(
@@ -292,10 +288,6 @@ MECHANICS = Declaration(
         state("v_p", "piston velocity [m/s]"),
         state("z_lo", "load position relative to its static position at t = 0 [m]"),
         state("v_lo", "load velocity [m/s]"),
-        state("force_measured_N", "the load cell's lagged cable force [N]",
-              start=lambda point: static_cable_force(point.config),
-              scale=lambda p: max(p["static_cable_force_N"], 1.0),
-              moves=lambda p: p["force_lag_s"] > 0.0),
     ),
     signals=(
         real("winch_payout_m", "cable paid out since t = 0"),
@@ -311,7 +303,6 @@ MECHANICS = Declaration(
         ("winch_payout_m", "winch_payout_m"),
         ("cable_length_m", "cable_length_m"),
         ("cable_force_N", "cable_force_N"),
-        ("cable_force_measured_N", "force_measured_N"),
     ),
     energy_supplied=("winch_work",),
     energy_leaving=("friction_viscous", "friction_coulomb", "end_stop", "drag"),
