@@ -6,8 +6,8 @@ Two representations, both with the ramp-in applied here (a C2 quintic smoothstep
 * harmonic: z = sum a_n cos(w_n t + phi_n) = Re sum a_n e^{i(w_n t + phi_n)}, evaluated in
   the fixed-step loop by rotating the phasors step by step and summing them in one vectorised
   pass (:func:`rotate_phasors`; exact values every :data:`RESYNC_STEPS` steps), the step's
-  midpoint from the quintic Hermite interpolant of its ends (:func:`tip_over_step`); directly
-  at any t for the reference path (:func:`tip_at`);
+  midpoint from the quintic Hermite interpolant of its ends; directly at any t for the
+  reference path (:func:`tip_at`);
 * sampled (replayed log): the TipMotion's cubic spline, as piecewise-polynomial coefficients on
   its breakpoints (the fixed-step loop walks the pieces forward, :func:`next_piece_index`).
 """
@@ -267,45 +267,3 @@ def exact_phasors(t: float, re: np.ndarray, im: np.ndarray, amp: np.ndarray, ome
         arg = omega[j] * t + phase[j]
         re[j] = amp[j] * math.cos(arg)
         im[j] = amp[j] * math.sin(arg)
-
-
-@jit_inline
-def tip_over_step(i: int, dt: float, source: tuple, waves: tuple,
-                  start: Kinematics) -> tuple[Kinematics, Kinematics, Kinematics]:
-    """The tip motion over fixed step ``i`` (from t = i dt) of the fixed-step loop.
-
-    Parameters
-    ----------
-    i : int
-        Step number.
-    dt : float
-        Step [s].
-    source : tuple
-        The tip motion (:meth:`Excitation.compiled`).
-    waves : tuple
-        Its phasors (:func:`wave_phasors`), advanced in place by one step.
-    start : (float, float, float)
-        The unramped motion at the step's start (this function's first result for the step
-        before).
-
-    Returns
-    -------
-    end : (float, float, float)
-        The unramped motion at the step's end.
-    ramped_mid, ramped_end : (float, float, float)
-        The ramped motion at the step's midpoint and end (the plant's inputs).
-    """
-    harmonic, omega, amp, phase, breaks, coef, ramp_s = source
-    re, im, rot_c, rot_s, omega2 = waves  # the phasors a_n e^{i(w_n t + phi_n)}
-    t = i * dt
-    t1 = t + dt
-    if harmonic:
-        if resync_due(i + 1):
-            exact_phasors(t1, re, im, amp, omega, phase)
-            end = phasor_sum(re, im, omega, omega2)
-        else:
-            end = rotate_phasors(re, im, rot_c, rot_s, omega, omega2)
-        mid = hermite_midpoint(dt, start, end)
-    else:
-        mid, end = sampled_at(t + 0.5 * dt, breaks, coef), sampled_at(t1, breaks, coef)
-    return end, apply_ramp(t + 0.5 * dt, ramp_s, mid), apply_ramp(t1, ramp_s, end)

@@ -1,12 +1,11 @@
 """The two integrators of the one right-hand side :func:`sim.plant.evaluate`.
 
 * :func:`integrate_fixed` - the production path: classical RK4 at a fixed step, the whole run
-  in compiled code (:func:`_fixed_loop`). Per step: the tip motion at the step's end and
-  midpoint (:func:`sim.excitation.tip_over_step`), the motion sensor's inputs (the tip motion a
-  delay tau earlier and the measurement noise, :func:`sim.components.sensor.late_over_step`,
-  :func:`~sim.components.sensor.noise_over_step`), the output sample every ``stride`` steps
-  and the event detection (:mod:`sim.events`) at every step (:func:`observe`), one RK4 step
-  (:func:`rk4_step`). The helpers are inlined into the loop (:data:`sim.compiled.jit_inline`).
+  in compiled code. Per step: the tip motion at the step's end and midpoint
+  (:mod:`sim.excitation`), the motion sensor's inputs (the tip motion a delay tau earlier and
+  the measurement noise, :mod:`sim.components.sensor`), one RK4 step (:func:`rk4_step`), the
+  output sample every ``stride`` steps and the event detection (:mod:`sim.events`) at every
+  step.
 * :func:`integrate_reference` - ``scipy.integrate.solve_ivp`` (DOP853) at tight tolerance on
   the same compiled right-hand side through a thin wrapper; events are detected on the
   output grid only.
@@ -32,10 +31,9 @@ from sim.components.sensor import (
     delay_line,
     delay_steps,
     delayed,
-    late_over_step,
     noise_along,
     noise_at,
-    noise_over_step,
+    push,
 )
 from sim.events import (
     DETECTOR_FLAGS,
@@ -49,9 +47,14 @@ from sim.events import (
 from sim.excitation import (
     Excitation,
     apply_ramp,
+    exact_phasors,
+    hermite_midpoint,
     motion_at,
+    phasor_sum,
+    resync_due,
+    rotate_phasors,
+    sampled_at,
     tip_at,
-    tip_over_step,
     wave_phasors,
 )
 from sim.layout import (
@@ -168,21 +171,6 @@ def rk4_step(t: float, dt: float, records: np.ndarray, floats: np.ndarray, p: np
     clamp_pressures(records[STATE])
 
 
-@jit_inline
-def observe(i: int, t: float, stride: int, x: np.record, state_floats: np.ndarray,
-            p: np.record, tension: np.record, inputs: tuple, rates: np.record, sig: np.record,
-            signal_floats: np.ndarray, sources: np.ndarray, out: np.ndarray, flags: np.record,
-            log: np.record) -> None:
-    """The plant at the start ``t`` of fixed step ``i``: its rates into ``rates`` (RK4's
-    first stage) and its signals into ``sig`` for the plant's ``inputs`` (tip, late tip,
-    noise) there; the output sample every ``stride`` steps (row ``i // stride``, channels
-    :func:`record`) and the events (:func:`sim.events.detect`)."""
-    evaluate(t, x, p, tension, inputs[0], inputs[1], inputs[2], rates, sig)
-    if i % stride == 0:
-        record(out[i // stride], state_floats, signal_floats, sources)
-    detect(t, x, sig, p, flags, log)
-
-
 @jit_entry
 def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
                 signal_floats: np.ndarray, params: np.ndarray, tension_gains: np.ndarray,
@@ -201,47 +189,71 @@ def _fixed_loop(records: np.ndarray, floats: np.ndarray, signals: np.ndarray,
     (:func:`sim.excitation.wave_phasors`), ``sensor`` the delay line and the delay in steps
     (:func:`sim.components.sensor.delay_line`, :func:`~sim.components.sensor.delay_steps`).
 
-    Per step: the plant's inputs at the step's midpoint and end, the tip motion
-    (:func:`sim.excitation.tip_over_step`), the tip motion tau earlier
-    (:func:`sim.components.sensor.late_over_step`) and the noise
-    (:func:`~sim.components.sensor.noise_over_step`); the plant at the step's start, its output
-    sample and its events (:func:`observe`); the RK4 step (:func:`rk4_step`). What the step
-    computes at its end serves the next step's start.
+    Per step: the tip motion at the step's end and midpoint (the rotated phasors and their
+    quintic Hermite midpoint, or the replayed record's spline); the motion sensor's inputs,
+    the tip motion tau earlier from its delay line and the noise; the plant at the step's
+    start, its output sample and its events; the RK4 step. What the step computes at its end
+    serves the next step's start.
     """
     p, tension, flags, log = params[0], tension_gains[0], detector_flags[0], event_log[0]
-    x, xv, k1 = records[STATE], floats[STATE], records[K1]
+    x, xv = records[STATE], floats[STATE]
     sig, sv = signals[0], signal_floats[0]  # the signals at each step's start
-    ramp_s = source[6]
+    harmonic, omega, amp, phase, breaks, coef, ramp_s = source
+    re, im, rot_c, rot_s, omega2 = waves  # the phasors a_n e^{i(w_n t + phi_n)}
     ring, lag_steps, lag_fraction = sensor
+    noise_breaks, noise_coef = noise
     tau = p.sensor_delay_s
     sensed = tau > 0.0
-    # the plant's inputs at the first step's start (tip, tip tau earlier, noise); unramped
-    # tip motion now and tau earlier, which the steps advance
-    tip_unramped = motion_at(0.0, source)
-    late_unramped = delayed(ring, 0, lag_steps, lag_fraction, dt)
-    tip0 = apply_ramp(0.0, ramp_s, tip_unramped)
-    noise0, piece = noise_along(0.0, noise[0], noise[1], 0)
-    start = (tip0, apply_ramp(-tau, ramp_s, late_unramped) if sensed else tip0, noise0)
+    half = 0.5 * dt
+    z0 = motion_at(0.0, source)  # unramped tip motion at the step's start
+    tip0 = apply_ramp(0.0, ramp_s, z0)
+    d0 = delayed(ring, 0, lag_steps, lag_fraction, dt)  # unramped, tau earlier
+    sensor0 = apply_ramp(-tau, ramp_s, d0) if sensed else tip0
+    noise0, piece = noise_along(0.0, noise_breaks, noise_coef, 0)
     for i in range(n_steps):
         t = i * dt
-        tip_unramped, tip_m, tip1 = tip_over_step(i, dt, source, waves, tip_unramped)
-        if sensed:
-            late_unramped, late_m, late1 = late_over_step(i, dt, tau, ramp_s, sensor,
-                                                          tip_unramped, late_unramped)
+        t1 = t + dt
+        # the tip motion at the step's end and midpoint
+        if harmonic:
+            if resync_due(i + 1):
+                exact_phasors(t1, re, im, amp, omega, phase)
+                z1 = phasor_sum(re, im, omega, omega2)
+            else:
+                z1 = rotate_phasors(re, im, rot_c, rot_s, omega, omega2)
+            zm = hermite_midpoint(dt, z0, z1)
         else:
-            late_m, late1 = tip_m, tip1
-        noise_m, noise1, piece = noise_over_step(i, dt, noise, piece)
+            zm, z1 = sampled_at(t + half, breaks, coef), sampled_at(t1, breaks, coef)
+        tip_m = apply_ramp(t + half, ramp_s, zm)
+        tip1 = apply_ramp(t1, ramp_s, z1)
+        # the motion sensor's inputs: the tip motion tau earlier, the noise
+        if sensed:
+            push(ring, i + 1, z1)
+            d1 = delayed(ring, i + 1, lag_steps, lag_fraction, dt)
+            sensor_m = apply_ramp(t + half - tau, ramp_s, hermite_midpoint(dt, d0, d1))
+            sensor1 = apply_ramp(t1 - tau, ramp_s, d1)
+            d0 = d1
+        else:
+            sensor_m, sensor1 = tip_m, tip1
+        noise_m, piece = noise_along(t + half, noise_breaks, noise_coef, piece)
+        noise1, piece = noise_along(t1, noise_breaks, noise_coef, piece)
+        # the plant at the step's start: its output sample and its events; the step
         if i == engage_step:  # the signals at t_e, then the reset
-            evaluate(t, x, p, tension, start[0], start[1], start[2], k1, sig)
+            evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
             engage(x, p, tension, sig)
-        observe(i, t, stride, x, xv, p, tension, start, k1, sig, sv, sources, out, flags, log)
-        rk4_step(t, dt, records, floats, p, tension, (tip_m, late_m, noise_m),
-                 (tip1, late1, noise1), signals[1])
+        evaluate(t, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
+        if i % stride == 0:
+            record(out[i // stride], xv, sv, sources)
+        detect(t, x, sig, p, flags, log)
+        rk4_step(t, dt, records, floats, p, tension, (tip_m, sensor_m, noise_m),
+                 (tip1, sensor1, noise1), signals[1])
         if not _all_finite(xv):  # the caller records the non_finite event
             return i + 1, False
-        start = (tip1, late1, noise1)
-    observe(n_steps, n_steps * dt, stride, x, xv, p, tension, start, k1, sig, sv, sources, out,
-            flags, log)
+        z0, tip0, sensor0, noise0 = z1, tip1, sensor1, noise1
+    t_end = n_steps * dt
+    evaluate(t_end, x, p, tension, tip0, sensor0, noise0, records[K1], sig)
+    if n_steps % stride == 0:
+        record(out[n_steps // stride], xv, sv, sources)
+    detect(t_end, x, sig, p, flags, log)
     return n_steps, True
 
 

@@ -7,8 +7,8 @@ MRU's heave filter, plus the measurement noise.
   motion of the last steps in a delay line (:func:`delay_line`, :func:`push`) and reads it tau
   late at each step's end (:func:`delayed`: the stored motion when tau is a whole number of
   steps, else the quintic Hermite interpolant of the two steps around t - tau); the midpoints
-  are the Hermite midpoints of the delayed step ends, as for the undelayed tip
-  (:func:`late_over_step`). The reference path evaluates the tip motion at t - tau directly.
+  are the Hermite midpoints of the delayed step ends, as for the undelayed tip. The reference
+  path evaluates the tip motion at t - tau directly.
 * **Heave filter**: the second-order Butterworth high-pass H_hp = s^2/(s^2 + sqrt(2) w_c s +
   w_c^2) that suppresses the drift of the MRU's double integration of the acceleration. It is
   realised with the states (w, w') of w = u/(s^2 + a1 s + a0), u the delayed heave, so that
@@ -40,9 +40,7 @@ from sim.compiled import jit_inline, jit_internal
 from sim.declaration import Declaration, OperatingPoint, state
 from sim.excitation import (
     Kinematics,
-    apply_ramp,
     hermite_at,
-    hermite_midpoint,
     motion_at,
     next_piece_index,
     piece_index,
@@ -159,39 +157,6 @@ def delayed(ring: np.ndarray, step: int, lag_steps: int, lag_fraction: float,
     k0, k1 = (node - 1) & mask, node & mask
     return hermite_at(dt, 1.0 - lag_fraction, (ring[k0, 0], ring[k0, 1], ring[k0, 2]),
                       (ring[k1, 0], ring[k1, 1], ring[k1, 2]))
-
-
-@jit_inline
-def late_over_step(i: int, dt: float, delay_s: float, ramp_s: float, sensor: tuple,
-                   tip_end: Kinematics,
-                   late_start: Kinematics) -> tuple[Kinematics, Kinematics, Kinematics]:
-    """The tip motion ``delay_s`` = tau late over fixed step ``i`` (from t = i dt): the step's
-    end ``tip_end`` (unramped) pushed into the delay line, read tau earlier.
-
-    ``sensor`` is the delay line and the delay in steps (:func:`delay_line`,
-    :func:`delay_steps`); ``late_start`` the unramped late motion at the step's start (this
-    function's first result for the step before). Returns the unramped late motion at the
-    step's end and the ramped one at the step's midpoint (the Hermite midpoint of the late
-    step ends) and end (the sensor's inputs)."""
-    ring, lag_steps, lag_fraction = sensor
-    push(ring, i + 1, tip_end)
-    late_end = delayed(ring, i + 1, lag_steps, lag_fraction, dt)
-    t = i * dt
-    return (late_end,
-            apply_ramp(t + 0.5 * dt - delay_s, ramp_s, hermite_midpoint(dt, late_start, late_end)),
-            apply_ramp(t + dt - delay_s, ramp_s, late_end))
-
-
-@jit_inline
-def noise_over_step(i: int, dt: float, noise: tuple,
-                    piece: int) -> tuple[Kinematics, Kinematics, int]:
-    """The measurement noise at fixed step ``i``'s midpoint and end, and the spline piece that
-    holds the end (to pass to the next step; ``piece``: the one of the step's start)."""
-    breaks, coef = noise
-    t = i * dt
-    mid, piece = noise_along(t + 0.5 * dt, breaks, coef, piece)
-    end, piece = noise_along(t + dt, breaks, coef, piece)
-    return mid, end, piece
 
 
 @jit_internal
