@@ -4,7 +4,8 @@ Each ``*_plot`` function follows :mod:`hcctrl.plotting`: it draws on the given `
 for the two panels of a Bode diagram), a new pyplot figure when None, and returns the Axes (a
 2 x 1 array of Axes for a Bode diagram, as ``control.bode_plot``). The Bode and Nyquist plots
 are ``control.bode_plot`` / ``control.nyquist_plot`` with the margins marked as python-control
-marks them. :data:`FIGURES` draws each design figure on a figure of its own, to save::
+marks them, the root locus ``control.root_locus_plot`` with the design's gains marked.
+:data:`FIGURES` draws each design figure on a figure of its own, to save::
 
     fig = FIGURES["bode"](design(config)); save_figure(fig, "bode.png")
 
@@ -109,8 +110,8 @@ def nyquist_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
 
 
 def root_locus_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
-    """Root locus of the servo loop over K_p (``control.root_locus_map``), with the (6.37)
-    and (6.36) gains marked.
+    """``control.root_locus_plot`` of the servo loop over K_p (its loci and open-loop poles),
+    with the closed-loop poles at the (6.37) and (6.36) gains marked.
 
     Parameters
     ----------
@@ -124,12 +125,14 @@ def root_locus_plot(report: DesignReport, ax: Axes | None = None) -> Axes:
     ax = axes_or_new(ax, PLOT_SIZE_IN)
     g_v = report.servo_tfs.spool_to_piston
     gains = np.geomspace(1e-3, 3.0, 600) * report.K_p_limit
-    loci = ct.root_locus_map(g_v, gains).loci
-    for k in range(loci.shape[1]):
-        ax.plot(loci[:, k].real, loci[:, k].imag, color="C0", lw=1,
-                label="closed-loop poles over $K_p$" if k == 0 else None)
-    ol = g_v.poles()
-    ax.plot(ol.real, ol.imag, "kx", ms=9, label="open-loop poles")
+    poles, zeros, loci = ct.root_locus_plot(g_v, gains=gains, ax=ax, color="C0", title=False,
+                                            legend_loc=False).lines[0]
+    for line in poles:
+        line.set(color="k", markeredgecolor="k", markersize=9, label="open-loop poles")
+    for line in zeros:
+        line.set(color="k", markeredgecolor="k", label="open-loop zeros")
+    for k, line in enumerate(loci):
+        line.set(lw=1, label="closed-loop poles over $K_p$" if k == 0 else "_nolegend_")
     for k, name, color in ((report.K_p_6dB, "6 dB gain (6.37)", "C2"),
                            (report.K_p_limit, "stability limit (6.36)", "C3")):
         p = ct.feedback(k * g_v, 1).poles()

@@ -130,6 +130,30 @@ def test_design_plots_draw_on_the_given_axes(design_report):
                                      design_report.servo.omega_h_rad_s), (2, 1))
 
 
+def test_root_locus_plot_marks_the_limit_gain_of_6_36_on_the_imaginary_axis(design_report):
+    """control.root_locus_plot's loci pass through the marked closed-loop poles: at the
+    stability limit K_p of (6.36) a pole pair sits on the imaginary axis, at the 6 dB gain
+    (6.37) every pole is in the left half-plane; one legend entry per kind of line."""
+    from analysis.plots import root_locus_plot
+
+    ax = root_locus_plot(design_report)
+    try:
+        lines = {line.get_label(): line for line in ax.get_lines()}
+        w_h = design_report.servo.omega_h_rad_s
+        limit = next(v for k, v in lines.items() if k.startswith("stability limit (6.36)"))
+        six_db = next(v for k, v in lines.items() if k.startswith("6 dB gain (6.37)"))
+        assert np.min(np.abs(limit.get_xdata())) < 1e-6 * w_h
+        assert np.max(six_db.get_xdata()) < 0.0
+        loci = np.concatenate([line.get_xdata() + 1j * line.get_ydata()
+                               for line in ax.get_lines() if line.get_color() == "C0"])
+        for pole in six_db.get_xdata() + 1j * six_db.get_ydata():
+            assert np.min(np.abs(loci - pole)) < 0.02 * w_h
+        legend = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert legend[:2] == ["open-loop poles", "closed-loop poles over $K_p$"]
+    finally:
+        plt.close(ax.figure)
+
+
 def test_bode_plot_marks_the_6_dB_gain_margin_of_6_37(design_report):
     """control.bode_plot's margin line on the magnitude axes reaches the P loop's magnitude at
     its phase crossover, -GM = -6 dB for K_p of (6.37)."""
