@@ -20,7 +20,19 @@ EXACT_STATIC_FORCE = tuple(f"{key}={value}" for key, value in THESIS_STATIC_FORC
 
 
 # --- the design report of the embedded baseline, built once per session -------------------
-# (~60 s; used by tests/test_report.py and tests/test_report_browser.py)
+# (~40 s on 2 idle cores, on worker processes of its own). Under pytest-xdist a session
+# fixture is built once per xdist worker: every test that needs the report is sent to one
+# worker (xdist_group "baseline_report", with --dist loadgroup), or the report is built twice.
+REPORT_GROUP = "baseline_report"
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Put every test that uses :func:`baseline_report` (directly or through a fixture of its
+    own) in the report's xdist group; the group is the largest work unit, so it starts first
+    and the other worker runs the rest meanwhile."""
+    for item in items:
+        if "baseline_report" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group(REPORT_GROUP))
 
 
 @pytest.fixture(scope="session")

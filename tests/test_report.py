@@ -13,9 +13,6 @@ import pytest
 from hcctrl.app.cli import main
 from hcctrl.app.report.output import MARKER
 
-# the session's baseline report (tests/conftest.py) is built once: under pytest-xdist both
-# report modules run in the worker that built it
-pytestmark = pytest.mark.xdist_group("baseline_report")
 VOLATILE = {"wall_time_s", "files"}  # timing and written paths differ between processes
 README = Path(__file__).resolve().parents[1] / "README.md"
 SUMMARY_KEYS = ("hcctrl_version", "config_source", "config", "sea", "design",

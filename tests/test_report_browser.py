@@ -12,8 +12,8 @@ import shutil
 
 import pytest
 
-# the session's baseline report (tests/conftest.py) is built once: under pytest-xdist both
-# report modules run in the worker that built it
+# the page fixture asks for the session's baseline report only once a browser is found
+# (getfixturevalue, which the conftest's grouping by fixture name cannot see): in its group
 pytestmark = pytest.mark.xdist_group("baseline_report")
 VIEWPORT = (1280, 800)  # a laptop screen [CSS px]
 BROWSERS = ("chromium", "chromium-browser", "google-chrome")
