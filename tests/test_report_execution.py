@@ -67,8 +67,15 @@ def _quiet() -> Progress:
 
 @pytest.fixture(scope="module")
 def pool():
-    with WorkerPool(2) as workers:
+    """Two workers without the numerical stack (this module's tasks need none of it: the
+    report's own preload is exercised by every report the suite builds), shared by the
+    module's pool tests, which are one xdist group so that one xdist worker starts it."""
+    with WorkerPool(2, preload=()) as workers:
         yield workers
+
+
+# the tests of the shared pool: on one xdist worker, which starts the pool once
+shared_pool = pytest.mark.xdist_group("report_execution_pool")
 
 
 def test_each_task_runs_once_after_its_needs_and_outputs_follow_the_task_order():
@@ -77,16 +84,19 @@ def test_each_task_runs_once_after_its_needs_and_outputs_follow_the_task_order()
     assert list(out) == ["d", "a", "b", "c", "e"]
 
 
+@shared_pool
 def test_worker_processes_give_the_same_outputs(pool):
     assert execute(_tasks(), _quiet(), pool) == execute(_tasks(), _quiet())
 
 
+@shared_pool
 def test_the_tasks_run_in_the_worker_processes(pool):
     out = execute([Task(f"p{i}", "pids", pid) for i in range(6)], _quiet(), pool)
     workers = {w.process.pid for w in pool.workers}
     assert set(out.values()) <= workers and os.getpid() not in out.values()
 
 
+@shared_pool
 def test_an_error_in_a_worker_reaches_the_caller_as_itself(pool):
     with pytest.raises(ConfigError) as info:
         execute([Task("bad", "refuse", refuse, (-1.0,))], _quiet(), pool)
@@ -143,6 +153,7 @@ class _Terminal(io.StringIO):
         return True
 
 
+@shared_pool
 def test_overlapping_steps_print_their_lines_as_they_end(pool):
     stream = io.StringIO()
     progress = Progress(3, stream=stream)
