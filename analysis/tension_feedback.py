@@ -94,6 +94,7 @@ from analysis.tension_search import (
 )
 from analysis.transmissibility import (
     AttenuationPrediction,
+    noise_weighting,
     predict_irregular_attenuation,
     sensing_correction,
 )
@@ -197,6 +198,9 @@ def _drift_load(config: Config, loading: DriftLoading, allowance_m: float) -> Dr
                      window_s=window if window[1] > window[0] else None)
 
 
+_BRACKET_BLOCK = 16  # factors per eigenvalue call of the stability-limit bracket
+
+
 def _growth_rates(family: LiftFamily, q: np.ndarray) -> np.ndarray:
     """Largest real part of the zero-drag closed-loop poles [1/s] of the designs q (..., 4)."""
     theta = np.concatenate([q, np.zeros(q.shape[:-1] + (1,))], axis=-1)
@@ -206,20 +210,23 @@ def _growth_rates(family: LiftFamily, q: np.ndarray) -> np.ndarray:
 def _stable_end(family: LiftFamily, q: np.ndarray, index: int, factors: np.ndarray,
                 beyond: float) -> float:
     """The end of the stable interval of coordinate ``index`` of q reached by scaling it with
-    the increasing (or decreasing) ``factors``: the first unstable factor brackets it (one
-    batched eigenvalue call), Brent's method refines it; ``beyond`` when every factor is
-    stable."""
+    the increasing (or decreasing) ``factors``: the first unstable factor brackets it (batched
+    eigenvalue calls over blocks of the factors, the next block only while all are stable),
+    Brent's method refines it; ``beyond`` when every factor is stable."""
     def rate(v: float) -> float:
         r = q.copy()
         r[index] = v
         return float(_growth_rates(family, r))
 
-    trial = np.repeat(q[None], len(factors), axis=0)
-    trial[:, index] *= factors
-    unstable = np.flatnonzero(_growth_rates(family, trial) >= 0.0)
-    if not unstable.size:
+    for start in range(0, len(factors), _BRACKET_BLOCK):
+        trial = np.repeat(q[None], len(factors[start:start + _BRACKET_BLOCK]), axis=0)
+        trial[:, index] *= factors[start:start + _BRACKET_BLOCK]
+        unstable = np.flatnonzero(_growth_rates(family, trial) >= 0.0)
+        if unstable.size:
+            break
+    else:
         return beyond
-    j = unstable[0]
+    j = start + unstable[0]
     inner = q[index] * (factors[j - 1] if j > 0 else 1.0)
     outer = q[index] * factors[j]
     return brentq(rate, min(inner, outer), max(inner, outer), rtol=1e-6)
@@ -437,17 +444,6 @@ class TensionGainPoint:
         }
 
 
-def _noise_model(config: Config, gains: ControllerGains) -> tuple[np.ndarray, np.ndarray] | None:
-    """(noise grid, |R(jw)|^2 S_n) for the search's noise variance, None without noise."""
-    from analysis import sensing
-
-    if config.sensor.noise_std_m == 0.0:
-        return None
-    w = sensing.noise_grid(config.sensor)
-    return w, (np.abs(sensing.reference_response(config, gains, w)) ** 2
-               * sensing.noise_density(config.sensor, w))
-
-
 def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
                       length_m: float, proportional_gain: float | None = None,
                       tip_spectrum: tuple[np.ndarray, np.ndarray] | None = None,
@@ -502,7 +498,7 @@ def tension_design_at(config: Config, lin: ServoLinearization, k_p: float, *,
     if proportional_gain is not None:
         hold["k_pt"] = proportional_gain
     search = TensionSearch(family, p_only.drag_N_s_m, w, s, sensing_correction(config, base, w),
-                           _noise_model(config, base), _k_i_upper_limit(family),
+                           noise_weighting(config, base), _k_i_upper_limit(family),
                            _drift_load(config, loading, allowance), fixed=hold)
     result = search.search()
     best, integral = result.best, result.best_integral_only

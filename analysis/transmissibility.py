@@ -134,8 +134,9 @@ def family_responses(family: LiftFamily, gains: ControllerGains, drag_N_s_m: flo
     inputs = [_FAMILY_Z_TIP, _FAMILY_U_V]
     m = modal.modes(a)
     if m.condition < modal.ILL_CONDITIONED:
-        return tuple(modal.frequency_response(m.poles, m.residues(b[:, i], family.c[output]),
-                                              family.d[output, i], w) for i in inputs)
+        resolvent = 1.0 / (1j * w[:, None] - m.poles)  # 1/(jw - l_i), shared by both inputs
+        return tuple(np.einsum("wi,i->w", resolvent, m.residues(b[:, i], family.c[output]))
+                     + family.d[output, i] for i in inputs)
     eye = np.eye(a.shape[0])
     x = np.linalg.solve(1j * w[:, None, None] * eye - a, np.broadcast_to(b[:, inputs],
                                                                        (len(w),) + b[:, inputs].shape))
@@ -160,12 +161,28 @@ def noise_variances(config: Config, gains: ControllerGains, family: LiftFamily,
     response (the noise is added to the measured heave), S_n from
     :func:`analysis.sensing.noise_density`.
     """
+    return _noise_variances(noise_weighting(config, gains), family, gains, drag_N_s_m)
+
+
+def noise_weighting(config: Config, gains: ControllerGains
+                    ) -> tuple[np.ndarray, np.ndarray] | None:
+    """(noise grid w [rad/s], |R(jw)|^2 S_n(w) on it) of :func:`noise_variances`: the part of
+    the noise integrals that does not depend on the lift; None without noise."""
     if config.sensor.noise_std_m == 0.0:
-        return 0.0, 0.0
+        return None
     w = sensing.noise_grid(config.sensor)
+    return w, (np.abs(sensing.reference_response(config, gains, w)) ** 2
+               * sensing.noise_density(config.sensor, w))
+
+
+def _noise_variances(weighting: tuple[np.ndarray, np.ndarray] | None, family: LiftFamily,
+                     gains: ControllerGains, drag_N_s_m: float) -> tuple[float, float]:
+    """:func:`noise_variances` with its :func:`noise_weighting` already computed."""
+    if weighting is None:
+        return 0.0, 0.0
+    w, weight = weighting
     _, spool = family_responses(family, gains, drag_N_s_m, w)
-    n2 = np.abs(spool * sensing.reference_response(config, gains, w)) ** 2
-    density = n2 * sensing.noise_density(config.sensor, w)
+    density = np.abs(spool) ** 2 * weight
     return float(simpson(density, x=w)), float(simpson(w ** 2 * density, x=w))
 
 
@@ -257,10 +274,15 @@ def predict_irregular_attenuation(config: Config, lin: ServoLinearization, gains
     m0_tip = simpson(s, x=w)
     c = _drag_constant(config)
 
+    # what does not depend on the drag, once for the fixed point's evaluations
+    correction = sensing_correction(config, gains, w)
+    weighting = noise_weighting(config, gains)
+
     def variances(d: float) -> tuple[float, float]:
         """Load heave and velocity variance: waves plus measurement noise."""
-        gain2 = np.abs(family_sensed_response(config, fam, gains, d, w)) ** 2
-        noise_heave, noise_velocity = noise_variances(config, gains, fam, d)
+        ideal, spool = family_responses(fam, gains, d, w)
+        gain2 = np.abs(ideal if correction is None else ideal + spool * correction) ** 2
+        noise_heave, noise_velocity = _noise_variances(weighting, fam, gains, d)
         return (simpson(gain2 * s, x=w) + noise_heave,
                 simpson(w ** 2 * gain2 * s, x=w) + noise_velocity)
 
