@@ -269,10 +269,11 @@ class _Batch:
     load_peak: np.ndarray
     estimate_std: np.ndarray
     drift_std: np.ndarray
+    drift_done: np.ndarray  # the drift peaks are known (computed, or inf: not damped/stable)
 
 
 _BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
-                 "piston_peak", "load_peak", "estimate_std", "drift_std")
+                 "piston_peak", "load_peak", "estimate_std", "drift_std", "drift_done")
 
 
 def simpson_weights(x: np.ndarray) -> np.ndarray:
@@ -387,6 +388,7 @@ class TensionSearch:
         load = np.full(n, np.inf)
         estimate = np.full(n, np.inf)
         drift = np.full(n, np.inf)
+        done = np.ones(n, dtype=bool)
         k = np.flatnonzero(stable)
         if k.size:
             d = self.drift
@@ -394,14 +396,16 @@ class TensionSearch:
             estimate[k] = self._estimate_std(force, q[k, 2])
             drift[k] = self._window_std(m, b[k], d.step_N + estimate[k])
             att[k] = 1.0 - np.sqrt((np.maximum(wave, 0.0) + drift[k] ** 2) / self.m0)
-            need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
+            damped = zeta[k] >= MIN_CABLE_MODE_DAMPING
+            need = damped & (att[k] > drift_above)
+            done[k[damped & ~need]] = False
             if need.any():
                 sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
                 step = d.step_N + d.coverage * estimate[k[need]]
                 piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
                       engagement_damping=engaged, piston_peak=piston, load_peak=load,
-                      estimate_std=estimate, drift_std=drift)
+                      estimate_std=estimate, drift_std=drift, drift_done=done)
 
     def _modes(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, modal.Modes]:
         """Stability, cable-load mode damping (-inf where unstable) and the modes of the
@@ -711,24 +715,26 @@ class TensionSearch:
                 "t_a": np.array([around.t_a])}
 
     def _ranked(self, batch: _Batch, index: np.ndarray, prefix: int, count: int,
-                better_than: float = -np.inf, drift_known: bool = True) -> list[Candidate]:
+                better_than: float = -np.inf) -> list[Candidate]:
         """Up to ``count`` best of the candidates ``index`` of ``batch`` that meet the first
         ``prefix`` constraints and beat ``better_than``, best first. The costly constraints
         are checked last and only for the candidates that could be chosen, in order of
-        attenuation: the drift (when not ``drift_known``: computed here, in chunks, and
+        attenuation: the drift (where ``batch`` lacks it: computed here, in chunks, and
         stored in ``batch``), the averaging loop and the margins."""
         damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
         ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
         index = index[ok]
         order = index[np.argsort(-batch.attenuation[index], kind="stable")]
         found: list[Candidate] = []
-        chunk = 64 if not drift_known and prefix > 2 else 16
+        drift_known = prefix <= 2 or bool(batch.drift_done[order].all())
+        chunk = 16 if drift_known else 64
         for start in range(0, len(order), chunk):
             idx = order[start:start + chunk]
-            if not drift_known and prefix > 2:
-                again = self._batch(batch.q[idx])
-                batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
-                batch.estimate_std[idx], batch.drift_std[idx] = again.estimate_std, again.drift_std
+            todo = idx[~batch.drift_done[idx]] if prefix > 2 else idx[:0]
+            if todo.size:
+                again = self._batch(batch.q[todo])
+                batch.piston_peak[todo], batch.load_peak[todo] = again.piston_peak, again.load_peak
+                batch.drift_done[todo] = True
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
             others = [c for c in range(1, prefix) if c != 2]  # constraint 3 is checked below
             idx = idx[np.all(flags[:, others], axis=1)]
@@ -792,22 +798,22 @@ class TensionSearch:
 
     def search(self) -> SearchResult:
         """The best admissible design (module docstring)."""
-        coarse = self._grid(self.axes)
-        stages = [coarse]
+        stages = [self._grid(self.axes)]
 
         def pooled() -> tuple[_Batch, np.ndarray]:
-            if len(stages) == 1:
-                return stages[0]
-            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
-                             for name in _BATCH_FIELDS)),
-                    np.concatenate([m for _, m in stages]))
+            """Every grid point so far, one batch: the drift and the averaging loop computed
+            for its candidates are kept for the next ranking."""
+            if len(stages) > 1:
+                stages[:] = [(_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
+                                       for name in _BATCH_FIELDS)),
+                              np.concatenate([m for _, m in stages]))]
+            return stages[0]
 
         def starts(k: int) -> list[list[Candidate]]:
             """The best grid points of each K_P class meeting the first k constraints."""
             grid, margins = pooled()
             ok = margins & grid.stable
-            return [self._ranked(grid, np.flatnonzero(in_class & ok), k, _STARTS,
-                                 drift_known=False)
+            return [self._ranked(grid, np.flatnonzero(in_class & ok), k, _STARTS)
                     for in_class in (grid.q[:, 1] == 0.0, grid.q[:, 1] > 0.0)]
 
         def fine_stage(k: int) -> None:
