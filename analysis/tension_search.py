@@ -377,10 +377,19 @@ class TensionSearch:
 
     def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
         self.evaluations += len(q)
-        fam = self.family
-        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
-        b = fam.b_matrix(theta)
-        stable, zeta, m = self._modes(theta)
+        return self._evaluated(q, *self._modes(self._theta(q)), drift_above)
+
+    @staticmethod
+    def _theta(q: np.ndarray) -> np.ndarray:
+        """Family coordinates at zero drag (N, 5) of the candidates q (N, 4)."""
+        return np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+
+    def _evaluated(self, q: np.ndarray, stable: np.ndarray, zeta: np.ndarray, m: modal.Modes,
+                   drift_above: float, wanted: np.ndarray | None = None) -> _Batch:
+        """:meth:`_batch` of the candidates q (N, 4) from their modes (:meth:`_modes`); the
+        objective only of the stable ones ``wanted`` (default all; the others' attenuation,
+        estimate and drift nan: :meth:`_ranked` computes them if it needs them)."""
+        b = self.family.b_matrix(self._theta(q))
         n = len(q)
         att = np.full(n, -np.inf)
         engaged = np.full(n, np.nan)  # constraint 3 is checked last (_ranked, evaluate)
@@ -390,6 +399,12 @@ class TensionSearch:
         drift = np.full(n, np.inf)
         done = np.ones(n, dtype=bool)
         k = np.flatnonzero(stable)
+        if wanted is not None:
+            keep = wanted[k]
+            m = modal.Modes(poles=m.poles[keep], right=m.right[keep], left=m.left[keep])
+            att[k[~keep]] = estimate[k[~keep]] = drift[k[~keep]] = np.nan
+            done[k[~keep]] = False
+            k = k[keep]
         if k.size:
             d = self.drift
             wave, force = self._wave_responses(m, b[k])
@@ -650,7 +665,10 @@ class TensionSearch:
         """Every point of the tensor grid ``axes`` (the drift not yet computed), and whether it
         is stable at the margin factors of K_I and K_P that are grid neighbours (the others
         are checked when a point is chosen). The K_I axis is padded at both ends so that its
-        end points have their neighbours."""
+        end points have their neighbours. One eigendecomposition per point serves the margins
+        and the objective; the objective is computed only where a ranking can use it (grid
+        margins met and cable mode damped; :meth:`_ranked` fills in the others if the
+        damping is waived)."""
         f = margin_factors()
         f = f[f != 1.0]
 
@@ -672,8 +690,12 @@ class TensionSearch:
                                   k_i[-1] * ratio ** np.arange(1, pad + 1)])
         q_all = self.q_of(*np.meshgrid(k_i, axes["k_pt"], axes["t_f"], axes["t_a"],
                                        indexing="ij"))
-        batch = self._batch(q_all.reshape(-1, 4), drift_above=np.inf)
-        stable = batch.stable.reshape(q_all.shape[:-1])
+        q_flat = q_all.reshape(-1, 4)
+        self.evaluations += len(q_flat)
+        chunks = [(i, *self._modes(self._theta(q_flat[i:i + _CHUNK])))
+                  for i in range(0, len(q_flat), _CHUNK)]
+        stable = np.concatenate([c[1] for c in chunks]).reshape(q_all.shape[:-1])
+        zeta = np.concatenate([c[2] for c in chunks]).reshape(q_all.shape[:-1])
         n_i = len(axes["k_i"])
         inner = slice(pad, pad + n_i)
         margins = stable[inner].copy()
@@ -689,8 +711,14 @@ class TensionSearch:
             margins[:, positive] &= shifted
         keep = np.zeros(stable.shape, dtype=bool)
         keep[inner] = True
+        wanted = np.zeros(stable.shape, dtype=bool)
+        wanted[inner] = margins & (zeta[inner] >= MIN_CABLE_MODE_DAMPING)
+        wanted = wanted.reshape(-1)
+        parts = [self._evaluated(q_flat[i:i + _CHUNK], st, z, m, np.inf,
+                                 wanted[i:i + _CHUNK]) for i, st, z, m in chunks]
         sel = keep.reshape(-1)
-        points = _Batch(*(getattr(batch, name)[sel].copy() for name in _BATCH_FIELDS))
+        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])[sel]
+                          for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 
     def _fine_axes(self, around: Candidate) -> dict[str, np.ndarray]:
@@ -722,6 +750,11 @@ class TensionSearch:
         attenuation: the drift (where ``batch`` lacks it: computed here, in chunks, and
         stored in ``batch``), the averaging loop and the margins."""
         damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
+        missing = index[(damped | (prefix < 2)) & np.isnan(batch.attenuation[index])]
+        if missing.size:  # the grid left out the objective (:meth:`_grid`)
+            again = self._batch(batch.q[missing], drift_above=np.inf)
+            for name in ("attenuation", "estimate_std", "drift_std", "drift_done"):
+                getattr(batch, name)[missing] = getattr(again, name)
         ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
         index = index[ok]
         order = index[np.argsort(-batch.attenuation[index], kind="stable")]
