@@ -50,13 +50,14 @@ Method, and why it finds the optimum (no monotonicity of anything in anything is
   steps of 2 over 13 octaves below twice its upper stability limit, K_P = 0 and steps of 4,
   T_f and T_a in steps of 4 over 2-512 s) is evaluated with every constraint; the margins on
   the grid use the grid's own neighbours (factors 2^(+-1)) and, for the candidate retained, the
-  full sampling. The best admissible grid point of each K_P class is then the best of the grid,
-  whatever the shape of the admissible set.
-* **Local refinement.** From the three best admissible grid points of each class, a pattern
+  full sampling (the objective, which cannot make a point admissible, only where the grid
+  margins and the damping hold). The best admissible grid point of each K_P class is then the
+  best of the grid, whatever the shape of the admissible set.
+* **Local refinement.** From the best admissible grid point of each class, a pattern
   search in the log coordinates: the coordinate moves and the exchange moves of every pair
   (one up, one down: they follow a drift constraint K_I T ~ const along its boundary), each
   trial point evaluated with every constraint, the step halved from half a grid spacing down
-  to 1/64 of it; only admissible improvements are accepted, so the result is at least as good
+  to 1/16 of it; only admissible improvements are accepted, so the result is at least as good
   as the grid's best. Objective and constraints are smooth in the log coordinates (rational
   functions of the gains away from the stability boundary) and every admissible component is
   at least a factor 4 wide in K_I (and in K_P) by the margin constraint itself, wider than two
