@@ -50,13 +50,14 @@ Method, and why it finds the optimum (no monotonicity of anything in anything is
   steps of 2 over 13 octaves below twice its upper stability limit, K_P = 0 and steps of 4,
   T_f and T_a in steps of 4 over 2-512 s) is evaluated with every constraint; the margins on
   the grid use the grid's own neighbours (factors 2^(+-1)) and, for the candidate retained, the
-  full sampling. The best admissible grid point of each K_P class is then the best of the grid,
-  whatever the shape of the admissible set.
-* **Local refinement.** From the three best admissible grid points of each class, a pattern
+  full sampling (the objective, which cannot make a point admissible, only where the grid
+  margins and the damping hold). The best admissible grid point of each K_P class is then the
+  best of the grid, whatever the shape of the admissible set.
+* **Local refinement.** From the best admissible grid point of each class, a pattern
   search in the log coordinates: the coordinate moves and the exchange moves of every pair
   (one up, one down: they follow a drift constraint K_I T ~ const along its boundary), each
   trial point evaluated with every constraint, the step halved from half a grid spacing down
-  to 1/64 of it; only admissible improvements are accepted, so the result is at least as good
+  to 1/16 of it; only admissible improvements are accepted, so the result is at least as good
   as the grid's best. Objective and constraints are smooth in the log coordinates (rational
   functions of the gains away from the stability boundary) and every admissible component is
   at least a factor 4 wide in K_I (and in K_P) by the margin constraint itself, wider than two
@@ -269,10 +270,11 @@ class _Batch:
     load_peak: np.ndarray
     estimate_std: np.ndarray
     drift_std: np.ndarray
+    drift_done: np.ndarray  # the drift peaks are known (computed, or inf: not damped/stable)
 
 
 _BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
-                 "piston_peak", "load_peak", "estimate_std", "drift_std")
+                 "piston_peak", "load_peak", "estimate_std", "drift_std", "drift_done")
 
 
 def simpson_weights(x: np.ndarray) -> np.ndarray:
@@ -376,10 +378,19 @@ class TensionSearch:
 
     def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
         self.evaluations += len(q)
-        fam = self.family
-        theta = np.concatenate([q, np.zeros((len(q), 1))], axis=1)
-        b = fam.b_matrix(theta)
-        stable, zeta, m = self._modes(theta)
+        return self._evaluated(q, *self._modes(self._theta(q)), drift_above)
+
+    @staticmethod
+    def _theta(q: np.ndarray) -> np.ndarray:
+        """Family coordinates at zero drag (N, 5) of the candidates q (N, 4)."""
+        return np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+
+    def _evaluated(self, q: np.ndarray, stable: np.ndarray, zeta: np.ndarray, m: modal.Modes,
+                   drift_above: float, wanted: np.ndarray | None = None) -> _Batch:
+        """:meth:`_batch` of the candidates q (N, 4) from their modes (:meth:`_modes`); the
+        objective only of the stable ones ``wanted`` (default all; the others' attenuation,
+        estimate and drift nan: :meth:`_ranked` computes them if it needs them)."""
+        b = self.family.b_matrix(self._theta(q))
         n = len(q)
         att = np.full(n, -np.inf)
         engaged = np.full(n, np.nan)  # constraint 3 is checked last (_ranked, evaluate)
@@ -387,21 +398,30 @@ class TensionSearch:
         load = np.full(n, np.inf)
         estimate = np.full(n, np.inf)
         drift = np.full(n, np.inf)
+        done = np.ones(n, dtype=bool)
         k = np.flatnonzero(stable)
+        if wanted is not None:
+            keep = wanted[k]
+            m = modal.Modes(poles=m.poles[keep], right=m.right[keep], left=m.left[keep])
+            att[k[~keep]] = estimate[k[~keep]] = drift[k[~keep]] = np.nan
+            done[k[~keep]] = False
+            k = k[keep]
         if k.size:
             d = self.drift
             wave, force = self._wave_responses(m, b[k])
             estimate[k] = self._estimate_std(force, q[k, 2])
             drift[k] = self._window_std(m, b[k], d.step_N + estimate[k])
             att[k] = 1.0 - np.sqrt((np.maximum(wave, 0.0) + drift[k] ** 2) / self.m0)
-            need = (zeta[k] >= MIN_CABLE_MODE_DAMPING) & (att[k] > drift_above)
+            damped = zeta[k] >= MIN_CABLE_MODE_DAMPING
+            need = damped & (att[k] > drift_above)
+            done[k[damped & ~need]] = False
             if need.any():
                 sub = modal.Modes(poles=m.poles[need], right=m.right[need], left=m.left[need])
                 step = d.step_N + d.coverage * estimate[k[need]]
                 piston[k[need]], load[k[need]] = self._drift_peaks(sub, b[k[need]], step)
         return _Batch(q=q, stable=stable, attenuation=att, mode_damping=zeta,
                       engagement_damping=engaged, piston_peak=piston, load_peak=load,
-                      estimate_std=estimate, drift_std=drift)
+                      estimate_std=estimate, drift_std=drift, drift_done=done)
 
     def _modes(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, modal.Modes]:
         """Stability, cable-load mode damping (-inf where unstable) and the modes of the
@@ -646,7 +666,10 @@ class TensionSearch:
         """Every point of the tensor grid ``axes`` (the drift not yet computed), and whether it
         is stable at the margin factors of K_I and K_P that are grid neighbours (the others
         are checked when a point is chosen). The K_I axis is padded at both ends so that its
-        end points have their neighbours."""
+        end points have their neighbours. One eigendecomposition per point serves the margins
+        and the objective; the objective is computed only where a ranking can use it (grid
+        margins met and cable mode damped; :meth:`_ranked` fills in the others if the
+        damping is waived)."""
         f = margin_factors()
         f = f[f != 1.0]
 
@@ -668,8 +691,12 @@ class TensionSearch:
                                   k_i[-1] * ratio ** np.arange(1, pad + 1)])
         q_all = self.q_of(*np.meshgrid(k_i, axes["k_pt"], axes["t_f"], axes["t_a"],
                                        indexing="ij"))
-        batch = self._batch(q_all.reshape(-1, 4), drift_above=np.inf)
-        stable = batch.stable.reshape(q_all.shape[:-1])
+        q_flat = q_all.reshape(-1, 4)
+        self.evaluations += len(q_flat)
+        chunks = [(i, *self._modes(self._theta(q_flat[i:i + _CHUNK])))
+                  for i in range(0, len(q_flat), _CHUNK)]
+        stable = np.concatenate([c[1] for c in chunks]).reshape(q_all.shape[:-1])
+        zeta = np.concatenate([c[2] for c in chunks]).reshape(q_all.shape[:-1])
         n_i = len(axes["k_i"])
         inner = slice(pad, pad + n_i)
         margins = stable[inner].copy()
@@ -685,8 +712,14 @@ class TensionSearch:
             margins[:, positive] &= shifted
         keep = np.zeros(stable.shape, dtype=bool)
         keep[inner] = True
+        wanted = np.zeros(stable.shape, dtype=bool)
+        wanted[inner] = margins & (zeta[inner] >= MIN_CABLE_MODE_DAMPING)
+        wanted = wanted.reshape(-1)
+        parts = [self._evaluated(q_flat[i:i + _CHUNK], st, z, m, np.inf,
+                                 wanted[i:i + _CHUNK]) for i, st, z, m in chunks]
         sel = keep.reshape(-1)
-        points = _Batch(*(getattr(batch, name)[sel].copy() for name in _BATCH_FIELDS))
+        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])[sel]
+                          for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 
     def _fine_axes(self, around: Candidate) -> dict[str, np.ndarray]:
@@ -711,24 +744,31 @@ class TensionSearch:
                 "t_a": np.array([around.t_a])}
 
     def _ranked(self, batch: _Batch, index: np.ndarray, prefix: int, count: int,
-                better_than: float = -np.inf, drift_known: bool = True) -> list[Candidate]:
+                better_than: float = -np.inf) -> list[Candidate]:
         """Up to ``count`` best of the candidates ``index`` of ``batch`` that meet the first
         ``prefix`` constraints and beat ``better_than``, best first. The costly constraints
         are checked last and only for the candidates that could be chosen, in order of
-        attenuation: the drift (when not ``drift_known``: computed here, in chunks, and
+        attenuation: the drift (where ``batch`` lacks it: computed here, in chunks, and
         stored in ``batch``), the averaging loop and the margins."""
         damped = batch.mode_damping[index] >= MIN_CABLE_MODE_DAMPING
+        missing = index[(damped | (prefix < 2)) & np.isnan(batch.attenuation[index])]
+        if missing.size:  # the grid left out the objective (:meth:`_grid`)
+            again = self._batch(batch.q[missing], drift_above=np.inf)
+            for name in ("attenuation", "estimate_std", "drift_std", "drift_done"):
+                getattr(batch, name)[missing] = getattr(again, name)
         ok = (damped | (prefix < 2)) & (batch.attenuation[index] > better_than)
         index = index[ok]
         order = index[np.argsort(-batch.attenuation[index], kind="stable")]
         found: list[Candidate] = []
-        chunk = 64 if not drift_known and prefix > 2 else 16
+        drift_known = prefix <= 2 or bool(batch.drift_done[order].all())
+        chunk = 16 if drift_known else 64
         for start in range(0, len(order), chunk):
             idx = order[start:start + chunk]
-            if not drift_known and prefix > 2:
-                again = self._batch(batch.q[idx])
-                batch.piston_peak[idx], batch.load_peak[idx] = again.piston_peak, again.load_peak
-                batch.estimate_std[idx], batch.drift_std[idx] = again.estimate_std, again.drift_std
+            todo = idx[~batch.drift_done[idx]] if prefix > 2 else idx[:0]
+            if todo.size:
+                again = self._batch(batch.q[todo])
+                batch.piston_peak[todo], batch.load_peak[todo] = again.piston_peak, again.load_peak
+                batch.drift_done[todo] = True
             flags = self._prefix_flags(batch, np.ones(len(batch.q), dtype=bool))[idx]
             others = [c for c in range(1, prefix) if c != 2]  # constraint 3 is checked below
             idx = idx[np.all(flags[:, others], axis=1)]
@@ -792,22 +832,22 @@ class TensionSearch:
 
     def search(self) -> SearchResult:
         """The best admissible design (module docstring)."""
-        coarse = self._grid(self.axes)
-        stages = [coarse]
+        stages = [self._grid(self.axes)]
 
         def pooled() -> tuple[_Batch, np.ndarray]:
-            if len(stages) == 1:
-                return stages[0]
-            return (_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
-                             for name in _BATCH_FIELDS)),
-                    np.concatenate([m for _, m in stages]))
+            """Every grid point so far, one batch: the drift and the averaging loop computed
+            for its candidates are kept for the next ranking."""
+            if len(stages) > 1:
+                stages[:] = [(_Batch(*(np.concatenate([getattr(g, name) for g, _ in stages])
+                                       for name in _BATCH_FIELDS)),
+                              np.concatenate([m for _, m in stages]))]
+            return stages[0]
 
         def starts(k: int) -> list[list[Candidate]]:
             """The best grid points of each K_P class meeting the first k constraints."""
             grid, margins = pooled()
             ok = margins & grid.stable
-            return [self._ranked(grid, np.flatnonzero(in_class & ok), k, _STARTS,
-                                 drift_known=False)
+            return [self._ranked(grid, np.flatnonzero(in_class & ok), k, _STARTS)
                     for in_class in (grid.q[:, 1] == 0.0, grid.q[:, 1] > 0.0)]
 
         def fine_stage(k: int) -> None:
