@@ -119,19 +119,18 @@ def payout_dynamic_force(payout_m: float, payout_speed_m_s: float, payout_accel_
 
 
 @jit_internal
-def force_set_point(payout_m: float, payout_speed_m_s: float, payout_accel_m_s2: float,
-                    p: np.record) -> float:
-    """The tension feedback's set point [N]: the cable force that carries the load along the
-    winch's payout profile, (6.4) without waves. The static F_c0(L) = F_c0(0) + mu g payout
-    (the submerged weight grows with the cable paid out, at the rope weight w^ the controller
-    believes, ``controller.rope_weight_estimate_kg_m``) plus :func:`payout_dynamic_force`, the
-    drag and inertia of the load moving with the winch. Without the latter the integral term
-    would drive the sheave to pull the cable in as the winch pays it out: at a payout speed v
-    an error dF moves the sheave by dF / (2 dD/dv) per second (a neutral mode of force
-    control).
+def set_point_payout_part(payout_m: float, dynamic_force_N: float, p: np.record) -> float:
+    """What the winch's payout adds to the tension feedback's set point [N], F_set - F^: the
+    set point is the cable force that carries the load along the winch's payout profile,
+    (6.4) without waves. The static F_c0(L) = F_c0(0) + mu g payout (the submerged weight grows
+    with the cable paid out, at the rope weight w^ the controller believes,
+    ``controller.rope_weight_estimate_kg_m``) plus ``dynamic_force_N`` of
+    :func:`payout_dynamic_force`, the drag and inertia of the load moving with the winch.
+    Without the latter the integral term would drive the sheave to pull the cable in as the
+    winch pays it out: at a payout speed v an error dF moves the sheave by dF / (2 dD/dv) per
+    second (a neutral mode of force control).
     """
-    return (p.static_cable_force_N + p.rope_weight_estimate_kg_m * p.g * payout_m
-            + payout_dynamic_force(payout_m, payout_speed_m_s, payout_accel_m_s2, p))
+    return p.rope_weight_estimate_kg_m * p.g * payout_m + dynamic_force_N
 
 
 @jit_internal
@@ -173,11 +172,11 @@ def control_law(t: float, x: np.record, p: np.record, tension: np.record, cable:
     """
     z_m, v_m = predicted_heave(measured[0], measured[1], measured[2], p.prediction_horizon_s)
     v_w, a_w = cable.payout_speed_m_s, cable.payout_acceleration_m_s2
-    payout_part = force_set_point(cable.payout_m, v_w, a_w, p) - p.static_cable_force_N
-    f_set = payout_part + x.force_estimate_N
+    dynamic = payout_dynamic_force(cable.payout_m, v_w, a_w, p)  # once: set point and x_ff
+    f_set = set_point_payout_part(cable.payout_m, dynamic, p) + x.force_estimate_N
     force_error = cable.force_N - f_set
-    x_ff = (stretch_feedforward(payout_dynamic_force(cable.payout_m, v_w, a_w, p),
-                                cable.length_m, p.ea_N) if p.stretch_feedforward else 0.0)
+    x_ff = (stretch_feedforward(dynamic, cable.length_m, p.ea_N) if p.stretch_feedforward
+            else 0.0)
     k_i, k_pt = gains_at(cable.length_m, tension)
     x_d = x_ff + piston_reference(z_m, force_error, x.tension_integral_m, k_pt)
     dx.tension_integral_m = integral_shift_rate(force_error, k_i, x.tension_integral_m,
