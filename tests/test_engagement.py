@@ -148,27 +148,34 @@ def test_a_rope_weight_error_biases_the_mean_less_than_open_loop():
 
 def test_both_integrators_engage_alike():
     """solve_ivp integrates [0, t_e] and [t_e, T] with the reset between: the estimate at t_e
-    and the engaged motion agree with the fixed RK4 path (to its truncation error)."""
-    short = {**SHORT, **DESIGN, **CALM, "winch.speed_m_s": 0.5, "sim.duration_s": 30.0,
-             "controller.engagement_average_s": 10.0}
+    and the engaged motion agree with the fixed RK4 path (to its truncation error).
+
+    A 5 s averaging and 10 s after it: the claim is the reset between the two solve_ivp
+    spans, which any t_e exercises, and the engaged transient's moving average (over
+    T_e = 5 s) has two averaging windows after t_e; the reference path at rtol 1e-10 costs
+    in proportion to the run (4 s of CPU here against 9 s for 30 s with T_e = 10 s)."""
+    t_e = 5.0
+    short = {**SHORT, **DESIGN, **CALM, "winch.speed_m_s": 0.5, "sim.duration_s": 15.0,
+             "controller.engagement_average_s": t_e}
     fixed, ref = run(**short), run("reference", **short)
-    assert ref.engagement_time_s == fixed.engagement_time_s == pytest.approx(10.0)
-    i_e = int(round(10.0 * BASE.sim.output_rate_hz))
+    assert ref.engagement_time_s == fixed.engagement_time_s == pytest.approx(t_e)
+    i_e = int(round(t_e * BASE.sim.output_rate_hz))
     estimate = fixed.series["static_force_estimate_N"]
     # 2 N (2e-6 of F_c0), far below the estimate's own error that the design tolerates (its
     # standard error of the mean, 1-20 N): the piston's Karnopp stick-slip (section 6.3)
-    # chatters differently on the two paths and leaves ~1 N in the mean force, at any step
-    # (measured: 0.4 N at dt_s = 2 ms, 0.5 N at 0.5 ms against solve_ivp at rtol 1e-10)
+    # chatters differently on the two paths and leaves up to ~1 N in the mean force, at any
+    # step (measured: 0.4 N at dt_s = 2 ms, 0.5 N at 0.5 ms against solve_ivp at rtol 1e-10,
+    # with T_e = 10 s; 0.07 N there at the default step, 2e-8 N in this shorter run)
     assert ref.series["static_force_estimate_N"][i_e] == pytest.approx(estimate[i_e], abs=2.0)
     assert estimate[i_e] != estimate[i_e - 1]  # the sample at t_e is the engaged one
     # the load to 0.1 mm; the piston's stick-slip (Karnopp friction, section 6.3) chatters
-    # differently on the two paths at the 1 mm level (measured 3e-5 m on the load), its slow
-    # transient agrees
+    # differently on the two paths at the 1 mm level (measured 3e-5 m on the load over 30 s,
+    # 3e-6 m over this run), its slow transient agrees
     np.testing.assert_allclose(ref.series["load_position_m"], fixed.series["load_position_m"],
                                rtol=0, atol=1e-4)
     a, b = compute_metrics(fixed), compute_metrics(ref)
-    # the transient's peaks to 1 % (the chatter: measured 0.1 %) with a floor of 0.1 mm, the
-    # load's tens of micrometres here (the bound it is judged against: 0.1 m)
+    # the transient's peaks to 1 % (the chatter: measured 0.1 % over 30 s) with a floor of
+    # 0.1 mm, the load's tens of micrometres here (the bound it is judged against: 0.1 m)
     assert b.engagement_piston_peak_m == pytest.approx(a.engagement_piston_peak_m, rel=1e-2,
                                                        abs=1e-4)
     assert b.engagement_load_drift_m == pytest.approx(a.engagement_load_drift_m, rel=1e-2,

@@ -17,12 +17,13 @@ import numpy as np
 import pytest
 from conftest import EXACT_STATIC_FORCE
 
+import analysis
 from analysis.loop import proportional_gain_for_margin
 from analysis.resonance import resonance_length
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import tension_gain_limits
 from hcctrl.app.cli import main
-from hcctrl.app.lowering import lowering_config, lowering_gains, lowering_run
+from hcctrl.app.lowering import gain_table, lowering_config, lowering_gains, lowering_run
 from hcctrl.app.runs import verification_run
 from hcctrl.config import load_config
 from hcctrl.controller import TensionGainTable
@@ -176,15 +177,19 @@ def test_drift_limited_gains_are_admissible_at_every_depth(baseline):
     lin = linearize_servo(config)
     kp = proportional_gain_for_margin(lin)
     upper_50 = tension_gain_limits(config, lin, kp, length_m=50.0)[1]
-    fixed_gains, table = lowering_gains(lowering_config(config), "fixed")
+    # one tension schedule at the knots (the end length among them) for both gain modes and
+    # both runs, as the report shares its own (the lowering's `schedule` argument)
+    run_config = lowering_config(config)
+    _, schedule = gain_table(run_config, analysis.resolve_controller(run_config, tension="off"))
+    fixed_gains, _ = lowering_gains(run_config, "fixed", schedule)
     assert fixed_gains.tension_integral_gain < upper_50
-    _, table = lowering_gains(lowering_config(config), "scheduled")
+    _, table = lowering_gains(run_config, "scheduled", schedule)
     k_i = np.array(table.integral_gains)
-    beyond = k_i[np.array(table.lengths_m) > lowering_config(config).lowering.start_length_m]
+    beyond = k_i[np.array(table.lengths_m) > run_config.lowering.start_length_m]
     assert beyond.max() / beyond.min() < 1.1
     assert k_i.max() < upper_50
     for mode in ("scheduled", "fixed"):
-        run = lowering_run(config, mode)
+        run = lowering_run(config, mode, schedule)
         assert run.stable and all(w.stable for w in run.windows), mode
 
 
