@@ -6,6 +6,8 @@ Each class of input that used to end in a traceback is here as a one-line ``Conf
 
 from __future__ import annotations
 
+import functools
+import importlib
 import json
 import math
 import os
@@ -275,13 +277,26 @@ def test_absurd_leakage_ends_the_pole_search_with_a_clear_error(capsys):
 PLOTS = ["bode", "nyquist", "rlocus", "resonance"]
 
 
+# the plot commands' linear design (seconds of CPU each), computed once per config (the
+# module: the package `analysis` exports the function under the same name)
+_DESIGN_MODULE = importlib.import_module("analysis.design")
+_design_once = functools.cache(_DESIGN_MODULE.design)
+
+
+@pytest.fixture
+def design_once(monkeypatch):
+    """The output-path tests below claim where the figure goes, not what the design is (the
+    plot commands' own tests in test_analysis_cli compute it afresh): they share one design."""
+    monkeypatch.setattr(_DESIGN_MODULE, "design", _design_once)
+
+
 @pytest.mark.parametrize("command", PLOTS)
 @pytest.mark.parametrize("out, fragment", [
     ("missing/fig.png", "existing folder"),
     ("fig.bogus", "ending in one of"),
     ("/proc/fig.png", "writable"),  # nobody, not even root, creates files in /proc
 ])
-def test_bad_figure_paths_are_one_line_before_computing(tmp_path, monkeypatch, capsys,
+def test_bad_figure_paths_are_one_line_before_computing(tmp_path, monkeypatch, capsys, design_once,
                                                         command, out, fragment):
     monkeypatch.chdir(tmp_path)
     if out.startswith("/proc") and not os.path.isdir("/proc"):
@@ -294,7 +309,8 @@ def test_bad_figure_paths_are_one_line_before_computing(tmp_path, monkeypatch, c
     (".", "bode.png"), ("figs", "figs/bode.png"), ("mybode", "mybode.png"),
     ("b.svg", "b.svg"),
 ])
-def test_figure_path_reported_is_the_file_written(tmp_path, monkeypatch, capsys, out, written):
+def test_figure_path_reported_is_the_file_written(tmp_path, monkeypatch, capsys, design_once, out,
+                                                 written):
     """A folder gets the default name inside it, a bare name the default extension; the path
     printed is the file that exists afterwards (no silent DIR.png)."""
     monkeypatch.chdir(tmp_path)
