@@ -55,17 +55,22 @@ def test_subprocess_error_has_no_traceback():
 NUMERICAL_STACK = ("numpy", "scipy", "control", "matplotlib", "numba", "reportlab")
 
 
-@pytest.mark.parametrize("argv", [["--help"], ["config"], ["config", "--json"],
-                                  ["design", "--help"], ["report", "--help"], ["sweep", "--help"],
-                                  ["window", "--help"]])
-def test_the_command_line_answers_without_the_numerical_stack(argv):
+COMMAND_LINES = [["--help"], ["config"], ["config", "--json"], ["design", "--help"],
+                 ["report", "--help"], ["sweep", "--help"], ["window", "--help"]]
+
+
+def test_the_command_line_answers_without_the_numerical_stack():
     """Issue 15: `hcctrl --help` and `hcctrl config` answer at once; the parser is built
     without importing numpy, scipy, python-control, matplotlib or numba (each command imports
-    what it needs when it runs)."""
+    what it needs when it runs). One fresh process runs the command lines one after another
+    and lists the stack's modules after each (what one imported, the next would still show:
+    the first line that lists any is the culprit)."""
     probe = ("import sys\nfrom hcctrl.app.cli import main\n"
-             f"try:\n    main({argv!r})\nexcept SystemExit:\n    pass\n"
-             f"print(sorted(m for m in {NUMERICAL_STACK!r} if m in sys.modules), "
+             f"for argv in {COMMAND_LINES!r}:\n"
+             "    try:\n        main(argv)\n    except SystemExit:\n        pass\n"
+             f"    print(argv, sorted(m for m in {NUMERICAL_STACK!r} if m in sys.modules), "
              "file=sys.stderr)")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                           timeout=60)
-    assert done.stderr.strip().splitlines()[-1] == "[]", done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.startswith("[")]
+    assert lines == [f"{argv!r} []" for argv in COMMAND_LINES], done.stderr

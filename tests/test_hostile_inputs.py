@@ -332,7 +332,11 @@ def test_spectrum_csv_path_is_checked_before_computing(tmp_path, monkeypatch, ca
 
 # --- a closed pipe --------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("argv", [["config", "--json"], ["sea", "--json"]])
+@pytest.mark.parametrize("argv", [
+    ["config", "--json"],
+    # slow: the same handler in cli.main (both outputs fit the stdout buffer, so both fail
+    # at its flush), after 3-4 s of importing the numerical stack in a fresh process
+    pytest.param(["sea", "--json"], marks=pytest.mark.slow)])
 def test_a_closed_stdout_pipe_ends_quietly(argv):
     """`hcctrl ... | head`: the reader is gone before hcctrl writes; no BrokenPipeError
     traceback (the Python recipe: stdout to devnull, exit status 1)."""
