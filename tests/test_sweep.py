@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from hcctrl.app.cli import main
+from hcctrl.app.commands import sweep as sweep_command
 from hcctrl.app.sweep import executor
 from hcctrl.app.sweep.cell import METRIC_KEYS
 from hcctrl.app.sweep.grid import SweepGrid, parse_list
@@ -28,6 +29,25 @@ GRID = ["--hs", "1,3", "--tp", "6:8:2", "--length", "500", "--gains", "configure
 
 def _sweep(out: Path, *extra: str) -> int:
     return main(["sweep", *GRID, "--out", str(out), *extra])
+
+
+@pytest.fixture
+def drawn_figures():
+    """Requested by a test that checks the sweep's PNG files: they are drawn for it."""
+
+
+@pytest.fixture(autouse=True)
+def _figures_not_drawn(request, monkeypatch):
+    """The sweep's three figures take 1.8 s of a 2 s sweep (matplotlib's layout); this
+    module's claims are the cells, the store and the resume, so its in-process sweeps write
+    placeholder bytes under the figures' names, except for a test that asks for
+    :func:`drawn_figures`. The figures themselves are tested in test_plotting, and drawn for
+    real by the sweep the report tests read (conftest's baseline_sweep) and by this module's
+    serial sweep (a module fixture, set up before this)."""
+    if "drawn_figures" in request.fixturenames:
+        return
+    monkeypatch.setattr(sweep_command, "sweep_figures",
+                        lambda result, config: dict.fromkeys(sweep_command.FIGURES, b"not drawn"))
 
 
 @pytest.fixture(scope="module")
@@ -348,7 +368,7 @@ def test_zero_crossing_period_converts_to_the_pierson_moskowitz_peak_period(base
         assert peak_period(baseline, grid, hs, tz) == pytest.approx(tz / 0.7104, rel=3e-3)
 
 
-def test_the_example_scatter_table_gives_a_share_per_length(tmp_path, capsys):
+def test_the_example_scatter_table_gives_a_share_per_length(tmp_path, capsys, drawn_figures):
     example = Path(__file__).resolve().parent.parent / "examples" / "scatter_synthetic_tz.csv"
     assert _sweep(tmp_path, "--workers", "1", "--scatter", str(example), "--json") == 0
     result = json.loads(capsys.readouterr().out)
