@@ -41,6 +41,15 @@ def _short(baseline, **more):
     return baseline.replace(**{**SHORT, **more})
 
 
+def _schedule(config):
+    """The tension schedule at the lowering's knots (the end length among them), computed once
+    for a test's gain modes and runs (lowering's ``schedule`` argument, as the report shares
+    its own), and the run's config it belongs to."""
+    run_config = lowering_config(config)
+    return run_config, gain_table(run_config,
+                                  analysis.resolve_controller(run_config, tension="off"))[1]
+
+
 def test_winch_profile_integrates_and_stops_at_the_end_length():
     """Raised-cosine start and stop: payout' = speed, speed' = acceleration (finite
     differences), full speed in between, and the winch at rest exactly D after D/v + T."""
@@ -151,12 +160,13 @@ def test_scheduled_gains_stable_where_fixed_end_depth_gains_fail():
     config = _short(load_config(overrides=EXACT_STATIC_FORCE))
     lin = linearize_servo(config)
     kp = proportional_gain_for_margin(lin)
-    fixed_gains, _ = lowering_gains(lowering_config(config), "fixed")
+    run_config, schedule = _schedule(config)
+    fixed_gains, _ = lowering_gains(run_config, "fixed", schedule)
     k_i_3000 = fixed_gains.tension_integral_gain
     assert tension_gain_limits(config, lin, kp, length_m=100.0)[1] < k_i_3000
 
-    scheduled = lowering_run(config, "scheduled")
-    fixed = lowering_run(config, "fixed")
+    scheduled = lowering_run(config, "scheduled", schedule)
+    fixed = lowering_run(config, "fixed", schedule)
     assert scheduled.stable and all(w.stable for w in scheduled.windows)
     for w in scheduled.windows:
         assert abs(w.cable_force_max_N / w.cable_force_static_N - 1.0) < 0.05
@@ -177,10 +187,7 @@ def test_drift_limited_gains_are_admissible_at_every_depth(baseline):
     lin = linearize_servo(config)
     kp = proportional_gain_for_margin(lin)
     upper_50 = tension_gain_limits(config, lin, kp, length_m=50.0)[1]
-    # one tension schedule at the knots (the end length among them) for both gain modes and
-    # both runs, as the report shares its own (the lowering's `schedule` argument)
-    run_config = lowering_config(config)
-    _, schedule = gain_table(run_config, analysis.resolve_controller(run_config, tension="off"))
+    run_config, schedule = _schedule(config)
     fixed_gains, _ = lowering_gains(run_config, "fixed", schedule)
     assert fixed_gains.tension_integral_gain < upper_50
     _, table = lowering_gains(run_config, "scheduled", schedule)
