@@ -7,6 +7,10 @@ and returns what it drew on: the Axes, or a 2-D array of Axes in the panels' lay
 ``control.ControlPlot.axes``). Code that writes files draws on a :func:`new_figure` (no pyplot
 state) and writes it with :func:`save_figure`, at the one resolution :data:`FIGURE_DPI`.
 
+Every new figure is laid out by :class:`hcctrl.margin_layout.MarginLayout`: the margins
+constrained layout would leave (tick labels, axis labels, titles, legends beside the axes all
+inside the figure), from one measuring pass instead of constrained layout's two and its solver.
+
 matplotlib is imported inside the functions: importing this module costs the CLI's start
 nothing.
 """
@@ -21,8 +25,17 @@ if TYPE_CHECKING:
     import numpy as np
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+    from matplotlib.layout_engine import LayoutEngine
 
 FIGURE_DPI = 110  # every figure file hcctrl writes [dots per inch]
+PNG_COMPRESS_LEVEL = 3  # zlib level of the PNGs: 6 (Pillow's default) costs 1.5x the time for 10 % less size
+
+
+def margin_layout() -> LayoutEngine:
+    """A new :class:`hcctrl.margin_layout.MarginLayout`, the layout of every new figure."""
+    from hcctrl.margin_layout import MarginLayout
+
+    return MarginLayout()
 
 
 def axes_or_new(ax: Axes | None, size_in: tuple[float, float] = (8.0, 4.5)) -> Axes:
@@ -31,7 +44,7 @@ def axes_or_new(ax: Axes | None, size_in: tuple[float, float] = (8.0, 4.5)) -> A
         return ax
     import matplotlib.pyplot as plt
 
-    return plt.figure(figsize=size_in, layout="constrained").add_subplot()
+    return plt.figure(figsize=size_in, layout=margin_layout()).add_subplot()
 
 
 def panels_or_new(axes: Any, shape: tuple[int, int], size_in: tuple[float, float],
@@ -59,7 +72,7 @@ def panels_or_new(axes: Any, shape: tuple[int, int], size_in: tuple[float, float
     if axes is None:
         import matplotlib.pyplot as plt
 
-        fig = plt.figure(figsize=size_in, layout="constrained")
+        fig = plt.figure(figsize=size_in, layout=margin_layout())
         return fig.subplots(*shape, squeeze=False, **subplots)
     given = np.asarray(axes, dtype=object)
     if given.size != shape[0] * shape[1]:
@@ -67,11 +80,22 @@ def panels_or_new(axes: Any, shape: tuple[int, int], size_in: tuple[float, float
     return given.reshape(shape)
 
 
-def new_figure(width_in: float, height_in: float) -> Figure:
-    """A figure of its own (no pyplot state, any backend) with constrained layout, to save."""
+def new_figure(width_in: float, height_in: float, layout: str | LayoutEngine | None = None
+               ) -> Figure:
+    """A figure of its own (no pyplot state, any backend), to save.
+
+    Parameters
+    ----------
+    width_in, height_in : float
+        Size [in].
+    layout : str or LayoutEngine, optional
+        Default a :class:`~hcctrl.margin_layout.MarginLayout`; ``"constrained"`` for a
+        figure with a colour bar or a figure legend outside the axes.
+    """
     from matplotlib.figure import Figure
 
-    return Figure(figsize=(width_in, height_in), layout="constrained")
+    return Figure(figsize=(width_in, height_in),
+                  layout=margin_layout() if layout is None else layout)
 
 
 def save_figure(fig: Figure, target: str | PathLike[str] | IO[bytes],
@@ -109,7 +133,8 @@ def save_figure(fig: Figure, target: str | PathLike[str] | IO[bytes],
         fig.set_dpi(FIGURE_DPI)
         agg.draw()
         rgb = np.asarray(agg.buffer_rgba())[..., :3]
-        Image.fromarray(rgb).save(target, format="png", dpi=(FIGURE_DPI, FIGURE_DPI))
+        Image.fromarray(rgb).save(target, format="png", dpi=(FIGURE_DPI, FIGURE_DPI),
+                                  compress_level=PNG_COMPRESS_LEVEL)
     finally:  # a figure on screen keeps its canvas and resolution
         fig.set_dpi(dpi)
         if agg is not canvas:

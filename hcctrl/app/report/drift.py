@@ -16,7 +16,7 @@ from matplotlib.figure import Figure as MplFigure
 from analysis.controller_resolution import recommended_tension_design, resolve_controller
 from analysis.tension_feedback import TensionGainPoint
 from hcctrl.app.report.document import Figure, Paragraph, Section
-from hcctrl.app.report.figures import FigureFolder
+from hcctrl.app.report.figures import FigureFolder, new_figure
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 from sim import run_simulation
@@ -99,8 +99,7 @@ def drift_study(config: Config, figs: FigureFolder) -> DriftStudy:
     half = 0.5 * config.active.stroke_m
 
     def draw() -> MplFigure:
-        fig = MplFigure(figsize=(8.0, 3.6), layout="constrained")
-        ax = fig.add_subplot()
+        fig, ax = new_figure(8.0, 3.6)
         for name, r in results.items():
             ax.plot(r.time_s, r.series["piston_position_m"], lw=0.8, label=name)
         for y in (-half, half):

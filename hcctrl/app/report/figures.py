@@ -7,13 +7,14 @@ from typing import Any, Callable
 
 from matplotlib.figure import Figure as MplFigure
 
+from hcctrl import plotting
 from hcctrl.app.report.document import Figure
 from hcctrl.plotting import save_figure
 
 
 def new_figure(width: float = 8.0, height: float = 4.2) -> tuple[MplFigure, Any]:
-    """A figure with one axes and constrained layout (titles and legends stay inside)."""
-    fig = MplFigure(figsize=(width, height), layout="constrained")
+    """A figure with one axes (:func:`hcctrl.plotting.new_figure`: titles and legends inside)."""
+    fig = plotting.new_figure(width, height)
     return fig, fig.add_subplot()
 
 

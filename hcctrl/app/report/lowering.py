@@ -20,6 +20,7 @@ from hcctrl.app.lowering_plots import stroke_plot, tension_envelope_plot, window
 from hcctrl.app.report.document import Figure, Paragraph, Section, Table
 from hcctrl.app.report.figures import FigureFolder
 from hcctrl.config import Config
+from hcctrl.plotting import new_figure
 
 MODES = ("scheduled", "fixed")
 # name -> (plot of one run on an axes, caption, height per run [in])
@@ -68,7 +69,7 @@ def lowering_figure(figs: FigureFolder, name: str, *runs: LoweringRun) -> Figure
     plot, caption, height = FIGURES[name]
 
     def draw() -> MplFigure:
-        fig = MplFigure(figsize=(8.0, height * len(runs)), layout="constrained")
+        fig = new_figure(8.0, height * len(runs))
         for ax, run in zip(fig.subplots(len(runs), 1, sharex=True), runs):
             plot(run, ax)
         return fig

@@ -165,7 +165,8 @@ def operability_map_figure(grid: SweepGrid, points: Sequence[GridPoint],
                            limits: OperationLimit) -> Figure:
     """:func:`operability_map_plot` on a figure of its own, sized to its panels, to save."""
     rows, cols = operability_map_shape(grid)
-    fig = new_figure(*_map_size_in(rows, cols))
+    # the colour bar and the figure legend below the panels: constrained layout's job
+    fig = new_figure(*_map_size_in(rows, cols), layout="constrained")
     operability_map_plot(grid, points, limits,
                          fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False))
     return fig
