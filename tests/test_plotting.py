@@ -4,6 +4,7 @@ returns them, creating no figure; the one saver writes one file at the one resol
 from __future__ import annotations
 
 import io
+from functools import partial
 
 import matplotlib
 
@@ -180,14 +181,19 @@ def test_design_figures_are_figures_of_their_own(design_report):
     assert plt.get_fignums() == before
 
 
-def test_robust_margins_plot_draws_on_the_given_axes(baseline):
+@pytest.fixture(scope="module")
+def robust(baseline):
     from analysis.robust import robust_design
-    from analysis.robust_plots import robust_margins_plot
 
     # the shorter length range of tests/test_analysis_robust.py keeps the set small
-    fast = baseline.replace(**{"uncertainty.cable_length_min_m": 100.0,
-                               "uncertainty.cable_length_max_m": 500.0})
-    _drawn_on_given(robust_margins_plot, (robust_design(fast),), (1, 2))
+    return robust_design(baseline.replace(**{"uncertainty.cable_length_min_m": 100.0,
+                                             "uncertainty.cable_length_max_m": 500.0}))
+
+
+def test_robust_margins_plot_draws_on_the_given_axes(robust):
+    from analysis.robust_plots import robust_margins_plot
+
+    _drawn_on_given(robust_margins_plot, (robust,), (1, 2))
 
 
 def test_linearization_plot_draws_both_systems_on_control_bode_plot(design_report):
@@ -212,19 +218,24 @@ def test_linearization_plot_draws_both_systems_on_control_bode_plot(design_repor
 
 # --- the application's figures ------------------------------------------------------------------
 
-def test_lowering_plots_draw_on_the_given_axes(baseline):
+@pytest.fixture(scope="module")
+def lowering(baseline):
     from hcctrl.app.lowering import lowering_run
+
+    return lowering_run(baseline.replace(**{"lowering.end_length_m": 150.0,
+                                            "lowering.speed_m_s": 2.0,
+                                            "sim.transient_s": 20.0}), "p-only")
+
+
+def test_lowering_plots_draw_on_the_given_axes(lowering):
     from hcctrl.app.lowering_plots import (
         stroke_plot,
         tension_envelope_plot,
         window_attenuation_plot,
     )
 
-    run = lowering_run(baseline.replace(**{"lowering.end_length_m": 150.0,
-                                           "lowering.speed_m_s": 2.0,
-                                           "sim.transient_s": 20.0}), "p-only")
     for plot in (tension_envelope_plot, window_attenuation_plot, stroke_plot):
-        _drawn_on_given(plot, (run,))
+        _drawn_on_given(plot, (lowering,))
 
 
 def test_sweep_and_window_plots_draw_on_the_given_axes(baseline_sweep, baseline_hindcast,
@@ -256,3 +267,122 @@ def test_sweep_and_window_plots_draw_on_the_given_axes(baseline_sweep, baseline_
     _drawn_on_given(window_probability_plot, (analysis.statistics,))
     _drawn_on_given(waiting_time_plot, (analysis.statistics,))
     _drawn_on_given(window_statistics_plot, (analysis,), (2, 1))
+
+
+# --- the layout: every kind of figure the report draws, nothing clipped, nothing overlapping ----
+
+def _report_figures(baseline, design_report, robust, lowering, sweep, hindcast):
+    """name -> a function drawing the figure as the report (or its command) draws it: one per
+    plotting function, at the report's sizes."""
+    from analysis.plots import FIGURES, loop_bode_plot, tension_schedule_plot
+    from analysis.robust_plots import robust_margins_plot
+    from hcctrl.app.linearization_check import linearization_check, linearization_figure
+    from hcctrl.app.report.assemble import configured_schedule
+    from hcctrl.app.report.figures import new_figure as report_figure
+    from hcctrl.app.report.lowering import FIGURES as LOWERING_FIGURES
+    from hcctrl.app.runs import verification_run
+    from hcctrl.app.sweep import load_sweep
+    from hcctrl.app.sweep.plots import (
+        dynamic_amplification_plot,
+        limiting_hs_plot,
+        operability_map_figure,
+    )
+    from hcctrl.app.window import hindcast_analysis, window_setup
+    from hcctrl.app.window.plots import window_figure
+    from hcctrl.sea_plots import heave_spectra_plot, tip_heave_plot
+    from hcctrl.vessel import crane_tip_motion, tip_heave_spectrum
+    from sim.plots import RUN_FIGURES
+
+    def one_axes(plot, *data, size=(8.0, 4.2)):
+        def draw():
+            fig, ax = report_figure(*size)
+            plot(*data, ax)
+            return fig
+        return draw
+
+    def rows(plot, height):
+        def draw():  # scheduled and fixed gains one above the other, as the report shows them
+            fig = new_figure(8.0, 2 * height)
+            for ax in fig.subplots(2, 1, sharex=True):
+                plot(lowering, ax)
+            return fig
+        return draw
+
+    run = verification_run(baseline.replace(**{"sim.duration_s": 60.0, "sim.transient_s": 10.0,
+                                                "sim.ramp_s": 5.0})).result
+    loops = {"P loop": design_report.loop}
+    grid = load_sweep(str(sweep))
+    analysis = hindcast_analysis(window_setup(str(sweep), grid, baseline), str(hindcast))
+    figures = {
+        "sea_spectra": one_axes(heave_spectra_plot, tip_heave_spectrum(baseline)),
+        "tip_heave": one_axes(lambda tip, ax: tip_heave_plot(tip, 120.0, ax),
+                              crane_tip_motion(baseline), size=(8.0, 3.6)),
+        **{f"design_{name}": partial(draw, design_report) for name, draw in FIGURES.items()},
+        "tension_schedule": lambda: tension_schedule_plot(configured_schedule(baseline)).figure,
+        "linearization": lambda: linearization_figure(linearization_check(baseline)),
+        "robust_margins": lambda: robust_margins_plot(robust)[0, 0].figure,
+        "spool_bode": lambda: loop_bode_plot(loops, design_report.servo.omega_h_rad_s)[0, 0].figure,
+        **{f"run_{name}": one_axes(plot, run, size=(8.0, 4.5)) for name, plot in RUN_FIGURES.items()},
+        **{name: rows(plot, height) for name, (plot, _, height) in LOWERING_FIGURES.items()},
+        "operability_map": lambda: operability_map_figure(grid.grid, grid.points, grid.limits),
+        "limiting_hs": one_axes(limiting_hs_plot, grid.limits, size=(8.5, 4.5)),
+        "dynamic_amplification": one_axes(
+            lambda *a: dynamic_amplification_plot(*a[:-1], "reference", ax=a[-1]),
+            grid.grid, grid.points, 1.3),
+        "weather_windows": lambda: window_figure(analysis),
+    }
+    return figures
+
+
+# one of each way the figures are laid out: a legend beside the axes (and equal axes), a
+# wrapped title, two rows sharing x (a new figure's and pyplot's), two columns, a legend above
+# with a suptitle, the constrained map with its colour bar and figure legend
+REPRESENTATIVE = ("run_heave", "tip_heave", "design_nyquist", "design_bode", "spool_bode",
+                  "robust_margins", "lowering_tension", "limiting_hs", "weather_windows",
+                  "operability_map")
+
+
+def _assert_laid_out(name, fig):
+    """Drawn as saved: each axes' decorations (tick labels, axis labels, title, legend, texts
+    on the data) and the figure's own texts lie inside the figure, and no two panels'
+    decorations overlap (a twin axes shares its panel, a colour bar its neighbours')."""
+    try:
+        fig.set_dpi(FIGURE_DPI)
+        canvas = FigureCanvasAgg(fig)
+        canvas.draw()
+        renderer = canvas.get_renderer()
+        page = fig.bbox.padded(0.5)  # half a pixel of rounding
+        panels = [ax for ax in fig.axes if ax.get_visible()]
+        boxes = {ax: ax.get_tightbbox(renderer) for ax in panels}
+        texts = [t for t in (fig._suptitle, *fig.legends, *fig.texts)
+                 if t is not None and t.get_visible()]
+        for artist in (*boxes.values(), *(t.get_window_extent(renderer) for t in texts)):
+            assert (page.x0 <= artist.x0 and artist.x1 <= page.x1 and page.y0 <= artist.y0
+                    and artist.y1 <= page.y1), (name, artist, fig.bbox)
+        for k, a in enumerate(panels):
+            for b in panels[k + 1:]:
+                twins = a.get_position().bounds == b.get_position().bounds
+                colorbar = hasattr(a, "_colorbar") or hasattr(b, "_colorbar")
+                if not twins and not colorbar:
+                    assert not boxes[a].overlaps(boxes[b]), (name, a, b)
+    finally:
+        plt.close(fig)
+
+
+def test_report_figures_keep_their_text_inside_and_their_panels_apart(
+        baseline, design_report, robust, lowering, baseline_sweep, baseline_hindcast):
+    figures = _report_figures(baseline, design_report, robust, lowering, baseline_sweep,
+                              baseline_hindcast)
+    for name in REPRESENTATIVE:
+        _assert_laid_out(name, figures[name]())
+
+
+@pytest.mark.slow
+def test_every_report_figure_keeps_its_text_inside_and_its_panels_apart(
+        baseline, design_report, robust, lowering, baseline_sweep, baseline_hindcast):
+    """The check above on every kind of figure the report draws (one per plotting function)."""
+    figures = _report_figures(baseline, design_report, robust, lowering, baseline_sweep,
+                              baseline_hindcast)
+    assert len(figures) >= 20
+    for name, draw in figures.items():
+        _assert_laid_out(name, draw())

@@ -12,13 +12,14 @@ from matplotlib.figure import Figure  # noqa: E402
 
 from hcctrl import load_config  # noqa: E402
 from hcctrl.app.runs import verification_run  # noqa: E402
+from hcctrl.plotting import new_figure  # noqa: E402
 from hcctrl.sea_plots import tip_heave_plot  # noqa: E402
 from hcctrl.vessel import crane_tip_motion  # noqa: E402
 from sim.plots import cable_force_plot, heave_plot, pressures_plot, supply_pressure_plot  # noqa: E402
 
 
 def _figure(height: float = 3.6) -> tuple[Figure, object]:
-    fig = Figure(figsize=(8.0, height), layout="constrained")  # as the report draws them
+    fig = new_figure(8.0, height)  # as the report draws them
     FigureCanvasAgg(fig)  # a renderer to measure with
     return fig, fig.add_subplot()
 

@@ -153,7 +153,7 @@ def operability_map_plot(grid: SweepGrid, points: Sequence[GridPoint],
     scale.set_label("operable: highest utilisation", fontsize=8)
     fig.suptitle(f"Operability map ({grid.spectrum}, {len(grid.seeds)} seed(s) per point, "
                  f"gains {grid.gains}); cell numbers: highest utilisation, value / limit "
-                 "(∞: unstable)", fontsize=9)
+                 "(∞: unstable)", fontsize=9, wrap=True)  # longer than a narrow map is wide
     return panels
 
 
