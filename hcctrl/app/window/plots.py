@@ -97,7 +97,7 @@ def window_statistics_plot(analysis: HindcastAnalysis, axes: Any = None) -> np.n
     years = (s.end_s - float(s.time_s[0])) / (365.25 * 24 * S_PER_H)
     axes[0, 0].figure.suptitle(
         f"Weather windows against {setup.limit_name} (T_R = {setup.times.t_r_h:.3g} h): "
-        f"{s.path}, {years:.1f} years", fontsize=9)
+        f"{s.path}, {years:.1f} years", fontsize=9, wrap=True)  # a long path: more lines
     return axes
 
 
