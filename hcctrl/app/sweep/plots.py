@@ -153,7 +153,7 @@ def operability_map_plot(grid: SweepGrid, points: Sequence[GridPoint],
     scale.set_label("operable: highest utilisation", fontsize=8)
     fig.suptitle(f"Operability map ({grid.spectrum}, {len(grid.seeds)} seed(s) per point, "
                  f"gains {grid.gains}); cell numbers: highest utilisation, value / limit "
-                 "(∞: unstable)", fontsize=9)
+                 "(∞: unstable)", fontsize=9, wrap=True)  # longer than a narrow map is wide
     return panels
 
 
@@ -165,7 +165,8 @@ def operability_map_figure(grid: SweepGrid, points: Sequence[GridPoint],
                            limits: OperationLimit) -> Figure:
     """:func:`operability_map_plot` on a figure of its own, sized to its panels, to save."""
     rows, cols = operability_map_shape(grid)
-    fig = new_figure(*_map_size_in(rows, cols))
+    # the colour bar and the figure legend below the panels: constrained layout's job
+    fig = new_figure(*_map_size_in(rows, cols), layout="constrained")
     operability_map_plot(grid, points, limits,
                          fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False))
     return fig
