@@ -33,6 +33,7 @@ from scipy.optimize import brentq
 from analysis import modal, sensing
 from analysis.lift import FAMILY_INPUTS, LiftFamily
 from analysis.servo import ServoLinearization
+from analysis.tension_search import simpson_weights
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 
@@ -161,7 +162,11 @@ def noise_variances(config: Config, gains: ControllerGains, family: LiftFamily,
     response (the noise is added to the measured heave), S_n from
     :func:`analysis.sensing.noise_density`.
     """
-    return _noise_variances(noise_weighting(config, gains), family, gains, drag_N_s_m)
+    weighting = noise_weighting(config, gains)
+    if weighting is None:
+        return 0.0, 0.0
+    _, spool = family_responses(family, gains, drag_N_s_m, weighting[0])
+    return _noise_moments(weighting, spool)
 
 
 def noise_weighting(config: Config, gains: ControllerGains
@@ -175,25 +180,34 @@ def noise_weighting(config: Config, gains: ControllerGains
                * sensing.noise_density(config.sensor, w))
 
 
-def _noise_variances(weighting: tuple[np.ndarray, np.ndarray] | None, family: LiftFamily,
-                     gains: ControllerGains, drag_N_s_m: float) -> tuple[float, float]:
-    """:func:`noise_variances` with its :func:`noise_weighting` already computed."""
-    if weighting is None:
-        return 0.0, 0.0
+def _noise_moments(weighting: tuple[np.ndarray, np.ndarray],
+                   spool: np.ndarray) -> tuple[float, float]:
+    """:func:`noise_variances` from the :func:`noise_weighting` and u_v -> z_lo on its grid."""
     w, weight = weighting
-    _, spool = family_responses(family, gains, drag_N_s_m, w)
     density = np.abs(spool) ** 2 * weight
     return float(simpson(density, x=w)), float(simpson(w ** 2 * density, x=w))
 
 
 def _fixed_point_drag(velocity_for_drag: Callable[[float], float], factor: float) -> float:
-    g = lambda d: factor * velocity_for_drag(d)  # noqa: E731
+    values: dict[float, float] = {}
+
+    def g(d: float) -> float:
+        """factor * velocity(d), each drag evaluated once (the bracket's ends are Brent's)."""
+        if d not in values:
+            values[d] = factor * velocity_for_drag(d)
+        return values[d]
+
     d_max = g(0.0)
     if d_max <= 0.0 or not np.isfinite(d_max):
         return max(d_max, 0.0) if np.isfinite(d_max) else 0.0
-    # d - g(d) < 0 at d = 0. g usually falls with d (more drag, less velocity), so d - g(d) > 0
-    # at 2 g(0); when the cable-load mode is unstable (P control) more drag can first *raise*
-    # the forced response (the pole moves toward the axis), so widen the bracket until it holds
+    # d - g(d) < 0 at d = 0. g usually falls with d (more drag, less velocity): then the root
+    # lies in [g(g(0)), g(0)], a bracket as narrow as the velocity's change with the drag,
+    # which Brent closes in a few steps. Otherwise (when the cable-load mode is unstable (P
+    # control) more drag can first *raise* the forced response: the pole moves toward the
+    # axis) widen the bracket from 2 g(0) until it holds
+    d_lo = g(d_max)
+    if d_lo < d_max and d_lo - g(d_lo) <= 0.0:
+        return brentq(lambda d: d - g(d), d_lo, d_max, rtol=1e-6)
     d_hi = 2.0 * d_max
     while d_hi - g(d_hi) <= 0.0:
         d_hi *= 4.0
@@ -278,13 +292,20 @@ def predict_irregular_attenuation(config: Config, lin: ServoLinearization, gains
     correction = sensing_correction(config, gains, w)
     weighting = noise_weighting(config, gains)
 
+    # the wave and the noise grids in one modal evaluation per drag
+    grid = w if weighting is None else np.concatenate([w, weighting[0]])
+    heave_weights = simpson_weights(w) * s
+    velocity_weights = w ** 2 * heave_weights
+
     def variances(d: float) -> tuple[float, float]:
         """Load heave and velocity variance: waves plus measurement noise."""
-        ideal, spool = family_responses(fam, gains, d, w)
-        gain2 = np.abs(ideal if correction is None else ideal + spool * correction) ** 2
-        noise_heave, noise_velocity = _noise_variances(weighting, fam, gains, d)
-        return (simpson(gain2 * s, x=w) + noise_heave,
-                simpson(w ** 2 * gain2 * s, x=w) + noise_velocity)
+        ideal, spool = family_responses(fam, gains, d, grid)
+        tip = ideal[:len(w)] if correction is None else ideal[:len(w)] + spool[:len(w)] * correction
+        gain2 = np.abs(tip) ** 2
+        noise_heave, noise_velocity = ((0.0, 0.0) if weighting is None
+                                       else _noise_moments(weighting, spool[len(w):]))
+        return (float(gain2 @ heave_weights) + noise_heave,
+                float(gain2 @ velocity_weights) + noise_velocity)
 
     def velocity_std(d: float) -> float:
         return math.sqrt(variances(d)[1])
