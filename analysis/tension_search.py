@@ -100,6 +100,11 @@ _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
 
 
+def _lattice_key(x: np.ndarray) -> tuple[int, ...]:
+    """A point of the log coordinates as a hashable key (to 1e-9, far below any step)."""
+    return tuple(int(v) for v in np.round(np.asarray(x) * 1e9))
+
+
 def margin_factors() -> np.ndarray:
     """The gain factors 2^(k/MARGIN_SAMPLES), |k| <= MARGIN_SAMPLES, of the margin check."""
     return GAIN_MARGIN_FACTOR ** (np.arange(-MARGIN_SAMPLES, MARGIN_SAMPLES + 1)
@@ -808,13 +813,24 @@ class TensionSearch:
             return start
         directions = np.array(directions)
         best = start
+        # every trial point is worse than the best at its time, so than every later best: a
+        # point met again (the polls of neighbouring points overlap, and a finer step's lattice
+        # holds the coarser one's) is left out, which changes nothing but the work
+        visited = {_lattice_key(np.log([start.k_i, max(start.k_pt, 1e-300), start.t_f,
+                                        start.t_a]))}
         for _ in range(_REFINE_HALVINGS):
             while True:
                 x = np.log([best.k_i, max(best.k_pt, 1e-300), best.t_f, best.t_a])
                 y = np.clip(x + directions * steps, lo, hi)
-                y = y[np.any(y != x, axis=1)]
-                if not len(y):
+                new = []
+                for row in y:
+                    key = _lattice_key(row)
+                    if key not in visited:
+                        visited.add(key)
+                        new.append(row)
+                if not new:
                     break
+                y = np.array(new)
                 v = np.exp(y)
                 q = self.q_of(v[:, 0], v[:, 1] if best.k_pt > 0.0 else 0.0, v[:, 2], v[:, 3])
                 better = self._ranked(self._batch(q, drift_above=best.attenuation),
