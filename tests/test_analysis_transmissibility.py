@@ -60,3 +60,33 @@ def test_drag_linearisation_is_a_fixed_point(setup):
         * config.load.projected_area_m2
     assert pred.drag_N_s_m == pytest.approx(8 / (3 * math.pi) * half * pred.load_velocity_m_s,
                                             rel=1e-5)
+
+
+@pytest.mark.parametrize("length_m", [50.0, 500.0, 3000.0])
+def test_irregular_drag_linearisation_is_a_fixed_point(setup, length_m):
+    """d = sqrt(8/pi) * 1/2 rho C_d A * sigma_v at the returned d (the Gaussian equivalent
+    linearisation of the drag of (6.5)), sigma_v recomputed independently from the
+    python-control lift at that d (sensed response plus sensor noise), and the attenuation the
+    std form 1 - sigma(z_lo)/sigma(z_tip) of the same responses."""
+    from scipy.integrate import simpson
+
+    from analysis.lift import LiftFamily
+    from analysis.sea_inputs import tip_heave_spectrum
+    from analysis.transmissibility import (noise_variances, predict_irregular_attenuation,
+                                           sensed_response)
+
+    config, lin, gains = setup
+    w, s = tip_heave_spectrum(config)
+    pred = predict_irregular_attenuation(config, lin, gains, w, s, length_m=length_m)
+    d = pred.drag_N_s_m
+    t = sensed_response(config, gains, lift_system(config, lin, gains, length_m=length_m,
+                                                   drag_N_s_m=d), w)
+    noise_heave, noise_velocity = noise_variances(config, gains,
+                                                  LiftFamily(config, lin, gains.kp, length_m), d)
+    sigma_v = math.sqrt(simpson(w ** 2 * np.abs(t) ** 2 * s, x=w) + noise_velocity)
+    half = 0.5 * config.load.water_density_kg_m3 * config.load.drag_coefficient \
+        * config.load.projected_area_m2
+    assert d > 0.0
+    assert d == pytest.approx(math.sqrt(8.0 / math.pi) * half * sigma_v, rel=1e-5)
+    ratio = math.sqrt((simpson(np.abs(t) ** 2 * s, x=w) + noise_heave) / simpson(s, x=w))
+    assert pred.attenuation == pytest.approx(1.0 - ratio, abs=1e-8)
