@@ -696,14 +696,18 @@ class TensionSearch:
                                   k_i[-1] * ratio ** np.arange(1, pad + 1)])
         q_all = self.q_of(*np.meshgrid(k_i, axes["k_pt"], axes["t_f"], axes["t_a"],
                                        indexing="ij"))
-        q_flat = q_all.reshape(-1, 4)
+        n_i = len(axes["k_i"])
+        inner = slice(pad, pad + n_i)
+        q_flat = q_all[inner].reshape(-1, 4)
         self.evaluations += len(q_flat)
         chunks = [(i, *self._modes(self._theta(q_flat[i:i + _CHUNK])))
                   for i in range(0, len(q_flat), _CHUNK)]
-        stable = np.concatenate([c[1] for c in chunks]).reshape(q_all.shape[:-1])
-        zeta = np.concatenate([c[2] for c in chunks]).reshape(q_all.shape[:-1])
-        n_i = len(axes["k_i"])
-        inner = slice(pad, pad + n_i)
+        # the padding serves the margins only: its stability, eigenvalues alone
+        stable = np.zeros(q_all.shape[:-1], dtype=bool)
+        stable[inner] = np.concatenate([c[1] for c in chunks]).reshape(stable[inner].shape)
+        for ends in (slice(0, pad), slice(pad + n_i, None)):
+            stable[ends] = self._stable(q_all[ends].reshape(-1, 4)).reshape(stable[ends].shape)
+        zeta = np.concatenate([c[2] for c in chunks]).reshape(stable[inner].shape)
         margins = stable[inner].copy()
         for o in di:
             margins &= stable[pad + o:pad + o + n_i]
@@ -715,15 +719,10 @@ class TensionSearch:
             shifted = np.zeros_like(margins[:, positive])
             shifted[:, ok] = stable[inner][:, j[ok]]
             margins[:, positive] &= shifted
-        keep = np.zeros(stable.shape, dtype=bool)
-        keep[inner] = True
-        wanted = np.zeros(stable.shape, dtype=bool)
-        wanted[inner] = margins & (zeta[inner] >= MIN_CABLE_MODE_DAMPING)
-        wanted = wanted.reshape(-1)
+        wanted = (margins & (zeta >= MIN_CABLE_MODE_DAMPING)).reshape(-1)
         parts = [self._evaluated(q_flat[i:i + _CHUNK], st, z, m, np.inf,
                                  wanted[i:i + _CHUNK]) for i, st, z, m in chunks]
-        sel = keep.reshape(-1)
-        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])[sel]
+        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])
                           for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 

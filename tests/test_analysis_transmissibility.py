@@ -4,11 +4,19 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import simpson
 
-from analysis.lift import cable_load_mass, cable_stiffness, lift_system
+from analysis.lift import LiftFamily, cable_load_mass, cable_stiffness, lift_system
 from analysis.loop import proportional_gain_for_margin
+from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo
-from analysis.transmissibility import predict_regular_attenuation, transmissibility
+from analysis.transmissibility import (
+    noise_variances,
+    predict_irregular_attenuation,
+    predict_regular_attenuation,
+    sensed_response,
+    transmissibility,
+)
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
 
@@ -68,13 +76,6 @@ def test_irregular_drag_linearisation_is_a_fixed_point(setup, length_m):
     linearisation of the drag of (6.5)), sigma_v recomputed independently from the
     python-control lift at that d (sensed response plus sensor noise), and the attenuation the
     std form 1 - sigma(z_lo)/sigma(z_tip) of the same responses."""
-    from scipy.integrate import simpson
-
-    from analysis.lift import LiftFamily
-    from analysis.sea_inputs import tip_heave_spectrum
-    from analysis.transmissibility import (noise_variances, predict_irregular_attenuation,
-                                           sensed_response)
-
     config, lin, gains = setup
     w, s = tip_heave_spectrum(config)
     pred = predict_irregular_attenuation(config, lin, gains, w, s, length_m=length_m)
