@@ -200,14 +200,11 @@ def _fixed_point_drag(velocity_for_drag: Callable[[float], float], factor: float
     d_max = g(0.0)
     if d_max <= 0.0 or not np.isfinite(d_max):
         return max(d_max, 0.0) if np.isfinite(d_max) else 0.0
-    # d - g(d) < 0 at d = 0. g usually falls with d (more drag, less velocity): then the root
-    # lies in [g(g(0)), g(0)], a bracket as narrow as the velocity's change with the drag,
-    # which Brent closes in a few steps. Otherwise (when the cable-load mode is unstable (P
-    # control) more drag can first *raise* the forced response: the pole moves toward the
-    # axis) widen the bracket from 2 g(0) until it holds
-    d_lo = g(d_max)
-    if d_lo < d_max and d_lo - g(d_lo) <= 0.0:
-        return brentq(lambda d: d - g(d), d_lo, d_max, rtol=1e-6)
+    # d - g(d) < 0 at d = 0. g usually falls with d (more drag, less velocity), so d - g(d) > 0
+    # at 2 g(0); when the cable-load mode is unstable (P control) more drag can first *raise*
+    # the forced response (the pole moves toward the axis), so widen the bracket until it holds.
+    # d - g(d) is nearly linear over the bracket (g changes little with d), so Brent's first
+    # secant steps land on the root
     d_hi = 2.0 * d_max
     while d_hi - g(d_hi) <= 0.0:
         d_hi *= 4.0
