@@ -100,6 +100,11 @@ _STARTS = 1  # refinements per K_P class (from its best admissible grid point)
 _REFINE_HALVINGS = 4  # the pattern step goes from half a grid spacing to 1/16 of one
 
 
+def _lattice_key(x: np.ndarray) -> tuple[int, ...]:
+    """A point of the log coordinates as a hashable key (to 1e-9, far below any step)."""
+    return tuple(int(v) for v in np.round(np.asarray(x) * 1e9))
+
+
 def margin_factors() -> np.ndarray:
     """The gain factors 2^(k/MARGIN_SAMPLES), |k| <= MARGIN_SAMPLES, of the margin check."""
     return GAIN_MARGIN_FACTOR ** (np.arange(-MARGIN_SAMPLES, MARGIN_SAMPLES + 1)
@@ -691,14 +696,18 @@ class TensionSearch:
                                   k_i[-1] * ratio ** np.arange(1, pad + 1)])
         q_all = self.q_of(*np.meshgrid(k_i, axes["k_pt"], axes["t_f"], axes["t_a"],
                                        indexing="ij"))
-        q_flat = q_all.reshape(-1, 4)
+        n_i = len(axes["k_i"])
+        inner = slice(pad, pad + n_i)
+        q_flat = q_all[inner].reshape(-1, 4)
         self.evaluations += len(q_flat)
         chunks = [(i, *self._modes(self._theta(q_flat[i:i + _CHUNK])))
                   for i in range(0, len(q_flat), _CHUNK)]
-        stable = np.concatenate([c[1] for c in chunks]).reshape(q_all.shape[:-1])
-        zeta = np.concatenate([c[2] for c in chunks]).reshape(q_all.shape[:-1])
-        n_i = len(axes["k_i"])
-        inner = slice(pad, pad + n_i)
+        # the padding serves the margins only: its stability, eigenvalues alone
+        stable = np.zeros(q_all.shape[:-1], dtype=bool)
+        stable[inner] = np.concatenate([c[1] for c in chunks]).reshape(stable[inner].shape)
+        for ends in (slice(0, pad), slice(pad + n_i, None)):
+            stable[ends] = self._stable(q_all[ends].reshape(-1, 4)).reshape(stable[ends].shape)
+        zeta = np.concatenate([c[2] for c in chunks]).reshape(stable[inner].shape)
         margins = stable[inner].copy()
         for o in di:
             margins &= stable[pad + o:pad + o + n_i]
@@ -710,15 +719,10 @@ class TensionSearch:
             shifted = np.zeros_like(margins[:, positive])
             shifted[:, ok] = stable[inner][:, j[ok]]
             margins[:, positive] &= shifted
-        keep = np.zeros(stable.shape, dtype=bool)
-        keep[inner] = True
-        wanted = np.zeros(stable.shape, dtype=bool)
-        wanted[inner] = margins & (zeta[inner] >= MIN_CABLE_MODE_DAMPING)
-        wanted = wanted.reshape(-1)
+        wanted = (margins & (zeta >= MIN_CABLE_MODE_DAMPING)).reshape(-1)
         parts = [self._evaluated(q_flat[i:i + _CHUNK], st, z, m, np.inf,
                                  wanted[i:i + _CHUNK]) for i, st, z, m in chunks]
-        sel = keep.reshape(-1)
-        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])[sel]
+        points = _Batch(*(np.concatenate([getattr(b, name) for b in parts])
                           for name in _BATCH_FIELDS))
         return points, margins.reshape(-1)
 
@@ -808,13 +812,24 @@ class TensionSearch:
             return start
         directions = np.array(directions)
         best = start
+        # every trial point is worse than the best at its time, so than every later best: a
+        # point met again (the polls of neighbouring points overlap, and a finer step's lattice
+        # holds the coarser one's) is left out, which changes nothing but the work
+        visited = {_lattice_key(np.log([start.k_i, max(start.k_pt, 1e-300), start.t_f,
+                                        start.t_a]))}
         for _ in range(_REFINE_HALVINGS):
             while True:
                 x = np.log([best.k_i, max(best.k_pt, 1e-300), best.t_f, best.t_a])
                 y = np.clip(x + directions * steps, lo, hi)
-                y = y[np.any(y != x, axis=1)]
-                if not len(y):
+                new = []
+                for row in y:
+                    key = _lattice_key(row)
+                    if key not in visited:
+                        visited.add(key)
+                        new.append(row)
+                if not new:
                     break
+                y = np.array(new)
                 v = np.exp(y)
                 q = self.q_of(v[:, 0], v[:, 1] if best.k_pt > 0.0 else 0.0, v[:, 2], v[:, 3])
                 better = self._ranked(self._batch(q, drift_above=best.attenuation),
