@@ -588,13 +588,25 @@ class Config:
         Raises
         ------
         ConfigError
-            If an override is invalid.
+            If an override names no key of the schema, has a value the key does not allow, or
+            breaks a rule across keys.
         """
-        data = self.to_dict()
+        # Only the overridden values are checked (the others were when this config was
+        # built), then the rules across keys: a replace costs the keys it sets, which matters
+        # where a design or a sweep replaces a few keys at hundreds of points.
+        changed: dict[str, dict[str, Any]] = {}
         for dotted, value in overrides.items():
             section, name = _split_dotted(dotted)
-            data.setdefault(section, {})[name] = value
-        return _build(data, self.source)
+            if section not in SECTIONS:
+                raise ConfigError(section, "<section>", "unknown section" + _suggest(section, SECTIONS))
+            if name not in _SPECS[section]:
+                raise ConfigError(dotted, value, "unknown key" + _suggest(name, _SPECS[section]))
+            changed.setdefault(section, {})[name] = _check_value(_SPECS[section][name], value)
+        config = dataclasses.replace(self, **{
+            section: dataclasses.replace(getattr(self, section), **values)
+            for section, values in changed.items()})
+        _check_consistency(config)
+        return config
 
 
 # --------------------------------------------------------------------------------------------

@@ -142,3 +142,26 @@ def test_relative_paths_resolve_against_the_config_folder(tmp_path):
 ])
 def test_inconsistent_combinations(items, field):
     assert _error(items).field == field
+
+
+def test_replace_equals_loading_the_same_overrides_and_checks_what_it_sets():
+    """``Config.replace`` checks only the keys it sets and the rules across keys; the config
+    it returns equals the one ``load_config`` builds (validating every key) from the same
+    overrides, and it refuses what loading refuses."""
+    base = load_config()
+    overrides = {"cable.length_m": 1500, "load.mass_kg": 9.0e4, "sea.kind": "regular",
+                 "controller.static_force_estimate": "load-mass"}
+    replaced = base.replace(**overrides)
+    loaded = load_config(overrides=[f"{k}={v!r}".replace("'", '"') for k, v in overrides.items()])
+    assert replaced == loaded
+    assert isinstance(replaced.cable.length_m, float)  # coerced as loading does
+    with pytest.raises(ConfigError, match=r"cable\.lenght_m.*unknown key.*length_m"):
+        base.replace(**{"cable.lenght_m": 100.0})
+    with pytest.raises(ConfigError, match=r"cabel.*unknown section"):
+        base.replace(**{"cabel.length_m": 100.0})
+    with pytest.raises(ConfigError, match=r"cable\.length_m = -1"):
+        base.replace(**{"cable.length_m": -1.0})
+    with pytest.raises(ConfigError, match=r"load\.mass_kg = nan"):
+        base.replace(**{"load.mass_kg": math.nan})
+    with pytest.raises(ConfigError, match=r"active\.enabled"):  # a rule across keys
+        base.replace(**{"active.enabled": False, "passive.enabled": False})
