@@ -11,6 +11,8 @@ runs use.
 
 from __future__ import annotations
 
+import functools
+
 from analysis.loop import proportional_gain_6db
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import TensionGainPoint, tension_design_at, tension_gain_schedule
@@ -32,12 +34,24 @@ def recommended_tension_design(config: Config, length_m: float | None = None, *,
                                k_p: float | None = None,
                                fixed: dict[str, float] | None = None) -> TensionGainPoint:
     """The tension design at ``length_m`` (default ``cable.length_m``) with the resolved K_p
-    and K_v (``k_p`` overrides K_p: the robust design's)."""
+    and K_v (``k_p`` overrides K_p: the robust design's).
+
+    The last few designs are kept (the design is a pure function of its arguments, and one
+    command asks for the same one more than once: ``design --robust`` for the nominal
+    design and the robust design's nominal point)."""
+    k_p = resolved_position_gain(config) if k_p is None else k_p
+    length_m = config.cable.length_m if length_m is None else length_m
+    return _tension_design(config, float(length_m), float(k_p),
+                           tuple(sorted((fixed or {}).items())))
+
+
+@functools.lru_cache(maxsize=16)
+def _tension_design(config: Config, length_m: float, k_p: float,
+                    fixed: tuple[tuple[str, float], ...]) -> TensionGainPoint:
     lin = linearize_servo(config)
     k_v = velocity_feedforward_gain(config, lin.velocity_gain_1_s)
-    return tension_design_at(config, lin, resolved_position_gain(config) if k_p is None else k_p,
-                             length_m=config.cable.length_m if length_m is None else length_m,
-                             velocity_feedforward_gain=k_v, fixed=fixed)
+    return tension_design_at(config, lin, k_p, length_m=length_m, velocity_feedforward_gain=k_v,
+                             fixed=dict(fixed) or None)
 
 
 def lowering_tension_design(config: Config, length_m: float) -> TensionGainPoint:

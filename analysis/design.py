@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from scipy.integrate import simpson
 
-from analysis.controller_resolution import resolve_controller
+from analysis.controller_resolution import recommended_tension_design, resolve_controller
 from analysis.dimensioning_checks import DimensioningCheck, dimensioning_checks, tip_extremes
 from analysis.lift import cable_load_mode, damping_ratio, lift_system
 from analysis.loop import (
@@ -35,7 +35,7 @@ from analysis.servo import (
     servo_transfer_functions,
     spool_tf,
 )
-from analysis.tension_feedback import TensionGainPoint, tension_design_at
+from analysis.tension_feedback import TensionGainPoint
 from analysis.transmissibility import (
     AttenuationPrediction,
     predict_irregular_attenuation,
@@ -82,7 +82,7 @@ class DesignReport:
         Closed-loop pole of the cable-load mode with the configured gains [rad/s].
     tension : TensionGainPoint
         Tension-feedback limits, recommended (K_I, K_P) and their predicted attenuation at the
-        configured length (:func:`analysis.tension_feedback.tension_design_at`).
+        configured length (:func:`analysis.controller_resolution.recommended_tension_design`).
     resonance : ResonanceMap
     tip_omega_rad_s, tip_density : ndarray
         The crane-tip spectrum used.
@@ -209,9 +209,7 @@ def design(config: Config) -> DesignReport:
                                  lin.operating_point.load_pressure_Pa)
     regular, irregular = predicted_attenuations(config, lin, gains, (w_tip, s_tip))
     mode = cable_load_mode(lift_system(config, lin, gains))
-    tension = tension_design_at(config, lin, gains.kp, length_m=config.cable.length_m,
-                                tip_spectrum=(w_tip, s_tip),
-                                velocity_feedforward_gain=gains.velocity_feedforward_gain)
+    tension = recommended_tension_design(config, k_p=gains.kp)
     return DesignReport(
         config=config, dimensioning=dim, checks=checks, servo=lin,
         servo_tfs=servo_transfer_functions(lin, spool), gains=gains, K_p_6dB=k_6db,
