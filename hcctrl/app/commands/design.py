@@ -19,10 +19,10 @@ EXAMPLE = "hcctrl design --set cable.length_m=1000 --json"
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print machine-readable JSON")
     parser.add_argument("--schedule", action="store_true",
-                        help="add the tension-gain schedule over 10-3000 m (slower, ~6 s)")
+                        help="add the tension-gain schedule over 10-3000 m (a few seconds more)")
     parser.add_argument("--robust", action="store_true",
                         help="add margins, damping and attenuation over the [uncertainty] set "
-                             "and a robust K_p (slower, ~20 s)")
+                             "and a robust K_p (a few seconds more)")
 
 
 def _row(label: str, value: float, unit: str = "") -> str:
