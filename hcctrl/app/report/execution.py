@@ -38,6 +38,7 @@ import multiprocessing
 import os
 import pickle
 import signal
+import sys
 import threading
 import time
 import traceback
@@ -66,9 +67,9 @@ def _rebuild_state_space(a, b, c, d, dt, name, inputs, outputs, states) -> ct.St
 def _register_reducers() -> None:
     """Teach the pipes' pickler python-control's StateSpace, which keeps two lambdas and
     cannot be pickled (python-control#1162): between the report's processes it travels as its
-    matrices and signal names. Called where the numerical stack is loaded anyway (a worker
-    after its preload, this process when it runs the tasks), so that importing this module and
-    starting a pool import nothing of it."""
+    matrices and signal names. Called where python-control is loaded anyway (a worker before
+    it sends an output, once a task has imported it; this process when it runs the tasks), so
+    that importing this module and starting a pool import nothing of it."""
     import control as ct
 
     ForkingPickler.register(ct.StateSpace, _state_space)
@@ -225,12 +226,12 @@ def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
     parent = multiprocessing.parent_process()
     if parent is not None:
         threading.Thread(target=_exit_with, args=(parent,), daemon=True).start()
-    import matplotlib
-
-    matplotlib.use("Agg")
+    # off-screen drawing, without importing matplotlib here for a pool that never draws
+    os.environ["MPLBACKEND"] = "Agg"
+    if "matplotlib" in sys.modules:  # a fork server's preload imported it: backend as the user's
+        sys.modules["matplotlib"].use("Agg")
     for name in preload:  # import the numerical stack while the parent plans
         importlib.import_module(name)
-    _register_reducers()
     while True:
         job = conn.recv()
         if job is None:
@@ -243,6 +244,8 @@ def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
             conn.send((False, _portable(exc, f"task {key!r}"), time.process_time() - started))
             continue
         seconds = time.process_time() - started
+        if "control" in sys.modules:  # a task's output may hold python-control's systems
+            _register_reducers()
         try:
             conn.send((True, output, seconds))
         except Exception as exc:  # noqa: BLE001 - an output that cannot be pickled
