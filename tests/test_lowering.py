@@ -152,9 +152,10 @@ def test_resonance_crossing_is_where_omega_c_meets_the_band_edge(baseline):
 
 def test_scheduled_gains_stable_where_fixed_end_depth_gains_fail():
     """Section 6.7, on the thesis's assumption of an exact static force (no drift criterion,
-    ``EXACT_STATIC_FORCE``): the integral tension gain recommended for 3000 m lies above the
-    upper stability limit of the short cables (K_I,upper ~ L), so lowered from 50 m on the
-    3000 m gains the force loop is unstable; the nonlinear plant shows it as a spool-saturated
+    ``EXACT_STATIC_FORCE``): the integral tension gain recommended for the end depth (400 m in
+    this short lowering, :data:`SHORT`; 3000 m in the thesis) lies above the upper stability
+    limit of the short cables (K_I,upper ~ L), so lowered from 50 m on the end depth's gains
+    the force loop is unstable; the nonlinear plant shows it as a spool-saturated
     limit cycle with +-20 % cable-force swings, while the scheduled gains keep every window
     stable and the force within 5 % of static."""
     config = _short(load_config(overrides=EXACT_STATIC_FORCE))
@@ -162,8 +163,8 @@ def test_scheduled_gains_stable_where_fixed_end_depth_gains_fail():
     kp = proportional_gain_for_margin(lin)
     run_config, schedule = _schedule(config)
     fixed_gains, _ = lowering_gains(run_config, "fixed", schedule)
-    k_i_3000 = fixed_gains.tension_integral_gain
-    assert tension_gain_limits(config, lin, kp, length_m=100.0)[1] < k_i_3000
+    k_i_end = fixed_gains.tension_integral_gain
+    assert tension_gain_limits(config, lin, kp, length_m=100.0)[1] < k_i_end
 
     scheduled = lowering_run(config, "scheduled", schedule)
     fixed = lowering_run(config, "fixed", schedule)
