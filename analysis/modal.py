@@ -71,12 +71,25 @@ def modes(a: np.ndarray) -> Modes:
     return Modes(poles=poles, right=right, left=np.linalg.inv(right))
 
 
+def resolvent(poles: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """1/(s - lambda_i) (..., S, n) at complex points s (S,): the part of every path's
+    response :func:`modal_sum` shares (one per system and grid, whatever the paths)."""
+    s = np.asarray(s, dtype=complex)
+    return 1.0 / (s[:, None] - poles[..., None, :])
+
+
+def modal_sum(resolvent_values: np.ndarray, residues: np.ndarray,
+              d: np.ndarray | float) -> np.ndarray:
+    """H = sum_i r_i/(s - lambda_i) + d (..., S) from the :func:`resolvent` (..., S, n) and
+    one path's residues (..., n)."""
+    return (np.einsum("...si,...i->...s", resolvent_values, residues)
+            + np.asarray(d)[..., None])
+
+
 def transfer_values(poles: np.ndarray, residues: np.ndarray, d: np.ndarray | float,
                     s: np.ndarray) -> np.ndarray:
     """H(s) = sum_i r_i/(s - lambda_i) + d at complex points s (..., S)."""
-    s = np.asarray(s, dtype=complex)
-    return (np.sum(residues[..., None, :] / (s[:, None] - poles[..., None, :]), axis=-1)
-            + np.asarray(d)[..., None])
+    return modal_sum(resolvent(poles, s), residues, d)
 
 
 def frequency_response(poles: np.ndarray, residues: np.ndarray, d: np.ndarray | float,

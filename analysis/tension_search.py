@@ -477,15 +477,14 @@ class TensionSearch:
     def _sensed(self, m: modal.Modes, b: np.ndarray, outputs: tuple[int, ...]
                 ) -> list[np.ndarray]:
         """Responses of ``outputs`` to the crane-tip heave on the quadrature, the motion
-        sensor's correction included (N, W each): the modal sums of
-        :func:`analysis.modal.frequency_response` with the resolvent 1/(jw - l_i) shared by
-        every path."""
+        sensor's correction included (N, W each): modal sums on one resolvent 1/(jw - l_i),
+        shared by every path."""
         fam = self.family
-        resolvent = 1.0 / (1j * self.omega[None, :, None] - m.poles[:, None, :])
+        resolvent = modal.resolvent(m.poles, 1j * self.omega)
 
         def path(output: int, source: int) -> np.ndarray:
-            residues = m.residues(b[..., source], fam.c[output])
-            return np.einsum("nwi,ni->nw", resolvent, residues) + fam.d[output, source]
+            return modal.modal_sum(resolvent, m.residues(b[..., source], fam.c[output]),
+                                   fam.d[output, source])
 
         out = []
         for output in outputs:

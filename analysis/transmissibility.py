@@ -135,9 +135,9 @@ def family_responses(family: LiftFamily, gains: ControllerGains, drag_N_s_m: flo
     inputs = [_FAMILY_Z_TIP, _FAMILY_U_V]
     m = modal.modes(a)
     if m.condition < modal.ILL_CONDITIONED:
-        resolvent = 1.0 / (1j * w[:, None] - m.poles)  # 1/(jw - l_i), shared by both inputs
-        return tuple(np.einsum("wi,i->w", resolvent, m.residues(b[:, i], family.c[output]))
-                     + family.d[output, i] for i in inputs)
+        resolvent = modal.resolvent(m.poles, 1j * w)  # shared by both inputs
+        return tuple(modal.modal_sum(resolvent, m.residues(b[:, i], family.c[output]),
+                                     family.d[output, i]) for i in inputs)
     eye = np.eye(a.shape[0])
     x = np.linalg.solve(1j * w[:, None, None] * eye - a, np.broadcast_to(b[:, inputs],
                                                                        (len(w),) + b[:, inputs].shape))
