@@ -357,7 +357,6 @@ class TensionSearch:
         for name, value in self.fixed.items():
             self.axes[name] = np.array([float(value)])
         self.bounds = {name: (float(v.min()), float(v.max())) for name, v in self.axes.items()}
-        self.evaluations = 0
 
     # --- coordinates ---------------------------------------------------------------------
 
@@ -382,7 +381,6 @@ class TensionSearch:
                         _BATCH_FIELDS))
 
     def _chunk(self, q: np.ndarray, drift_above: float) -> _Batch:
-        self.evaluations += len(q)
         return self._evaluated(q, *self._modes(self._theta(q)), drift_above)
 
     @staticmethod
@@ -605,7 +603,6 @@ class TensionSearch:
         for i in range(0, len(q), _CHUNK):
             out[i:i + _CHUNK] = np.all(
                 np.linalg.eigvals(self.family.a_matrix(theta[i:i + _CHUNK])).real < 0.0, axis=-1)
-        self.evaluations += len(q)
         return out
 
     def margins(self, q: np.ndarray) -> np.ndarray:
@@ -698,7 +695,6 @@ class TensionSearch:
         n_i = len(axes["k_i"])
         inner = slice(pad, pad + n_i)
         q_flat = q_all[inner].reshape(-1, 4)
-        self.evaluations += len(q_flat)
         chunks = [(i, *self._modes(self._theta(q_flat[i:i + _CHUNK])))
                   for i in range(0, len(q_flat), _CHUNK)]
         # the padding serves the margins only: its stability, eigenvalues alone
