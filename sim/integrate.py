@@ -24,7 +24,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from sim.compiled import jit_entry, jit_inline, jit_internal
+from sim.compiled import compiled_for, jit_entry, jit_inline, jit_internal
 from sim.components.controller import engage
 from sim.components.sensor import (
     MeasurementNoise,
@@ -300,11 +300,13 @@ def integrate_fixed(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
     source, delay = exc.compiled(), float(params[0]["sensor_delay_s"])
     t_e = float(params[0]["engagement_time_s"])
     engage_step = int(round(t_e / dt)) if t_e > 0.0 else -1
-    steps, completed = _fixed_loop(
-        bank.records, bank.floats, signals, signals.view(np.float64).reshape(2, len(SIGNALS)),
-        params, tension, source, wave_phasors(exc, dt),
-        (delay_line(source, dt, delay), *delay_steps(delay, dt)), noise.compiled(), dt, n_steps,
-        stride, engage_step, CHANNEL_SOURCE_INDEX, out, DETECTOR_FLAGS.zeros(), log)
+    args = (bank.records, bank.floats, signals,
+            signals.view(np.float64).reshape(2, len(SIGNALS)), params, tension, source,
+            wave_phasors(exc, dt), (delay_line(source, dt, delay), *delay_steps(delay, dt)),
+            noise.compiled(), dt, n_steps, stride, engage_step, CHANNEL_SOURCE_INDEX, out,
+            DETECTOR_FLAGS.zeros(), log)
+    compiled_for(_fixed_loop, args)  # processes starting together compile it once
+    steps, completed = _fixed_loop(*args)
     if not completed:
         append(log, steps * dt, PlantEvent.NON_FINITE)
     rows = n_out + 1 if completed else (steps - 1) // stride + 1
@@ -356,6 +358,8 @@ def integrate_reference(x0: np.ndarray, params: np.ndarray, tension: np.ndarray,
     sv = SIGNALS.floats(signals)
     active = np.flatnonzero(present_states(params))
     source, noise_spline = exc.compiled(), noise.compiled()
+
+    compiled_for(derivative, (0.0, x, params, tension, source, noise_spline, dx, signals))
 
     def fun(t: float, y: np.ndarray) -> np.ndarray:
         xv[active] = y
