@@ -35,7 +35,6 @@ class Progress:
         self.quiet = quiet
         self.stream = stream if stream is not None else sys.stderr
         self.done = 0
-        self.started = time.perf_counter()
         self._status = ""
         isatty = getattr(self.stream, "isatty", None)
         self._terminal = bool(isatty and isatty())
@@ -78,8 +77,3 @@ class Progress:
             return
         print(_CLEAR_LINE + status, end="", file=self.stream, flush=True)
         self._status = status
-
-    @property
-    def elapsed_s(self) -> float:
-        """Seconds since the progress display was created."""
-        return time.perf_counter() - self.started
