@@ -101,11 +101,13 @@ def compiled_for(dispatcher: Any, args: tuple) -> None:
     ----------
     dispatcher : numba dispatcher
         A function of this package decorated with one of the ``jit_*`` above, callable from
-        Python (:data:`jit_entry`).
+        Python (:data:`jit_entry`); with ``NUMBA_DISABLE_JIT=1`` the plain function, for
+        which there is nothing to do.
     args : tuple
         The arguments it is about to be called with (their types select the machine code).
     """
-    if dispatcher.overloads:  # this process has it (the plant's types are one signature)
+    overloads = getattr(dispatcher, "overloads", None)  # None: a plain function (no JIT)
+    if overloads is None or overloads:  # or this process has it (one signature: the plant's)
         return
     signature = tuple(dispatcher.typeof_pyval(a) for a in args)  # milliseconds: first call only
     with cache_lock():

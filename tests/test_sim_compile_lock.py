@@ -11,7 +11,7 @@ import sys
 import textwrap
 from pathlib import Path
 
-from sim.compiled import cache_lock
+from sim.compiled import cache_lock, compiled_for
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -27,7 +27,7 @@ def add_one(x):
 HOLDER = """
 import sys
 from numba import float64
-from sim.compiled import cache_lock
+from sim.compiled import cache_lock, compiled_for
 with cache_lock() as held:
     print("held" if held else "not held", flush=True)
     sys.stdin.readline()
@@ -100,3 +100,18 @@ def test_a_process_arriving_while_another_compiles_waits_and_loads_its_cache(tmp
             if proc is not None and proc.poll() is None:
                 proc.kill()
                 proc.wait()
+
+
+
+def test_with_the_jit_disabled_there_is_no_machine_code_to_get(monkeypatch):
+    """``NUMBA_DISABLE_JIT=1`` leaves the entry points plain functions (how
+    benchmarks/bench_sim.py times the uncompiled right-hand side): nothing to compile, no lock
+    to take."""
+    def plain(x):
+        return x + 1.0
+
+    def no_lock(*args, **kwargs):
+        raise AssertionError("the lock was taken")
+
+    monkeypatch.setattr("sim.compiled.cache_lock", no_lock)
+    compiled_for(plain, (1.0,))
