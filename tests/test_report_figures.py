@@ -54,3 +54,24 @@ def test_time_plot_legend_is_off_the_data(short_run, plot):
     data = ax.get_window_extent(renderer)
     assert legend.x0 >= data.x1 or legend.y1 <= data.y0  # beside or below the axes
     assert fig.bbox.x0 <= legend.x0 and legend.x1 <= fig.bbox.x1  # and inside the figure
+
+
+def test_stacked_lowering_panels_label_their_shared_length_axis_once(monkeypatch):
+    """The report's lowering figures stack one panel per gains mode on a shared length axis
+    (tick labels under the last panel only): the axis label is there too, not under a panel
+    whose ticks are hidden."""
+    from hcctrl.app.report import lowering
+
+    def plot(run, ax):  # draws as the lowering plots do: each labels its own length axis
+        ax.plot([0.0, 1.0], [0.0, 1.0])
+        ax.set_xlabel("cable length L [m]")
+        ax.set_ylabel(run)
+
+    class Drawn:  # a figure folder that hands back the figure instead of writing it
+        def save(self, name, draw, caption):
+            return draw()
+
+    monkeypatch.setitem(lowering.FIGURES, "lowering_tension", (plot, "caption", 3.0))
+    fig = lowering.lowering_figure(Drawn(), "lowering_tension", "scheduled", "fixed")
+    assert [ax.get_ylabel() for ax in fig.axes] == ["scheduled", "fixed"]
+    assert [ax.get_xlabel() for ax in fig.axes] == ["", "cable length L [m]"]

@@ -70,8 +70,11 @@ def lowering_figure(figs: FigureFolder, name: str, *runs: LoweringRun) -> Figure
 
     def draw() -> MplFigure:
         fig = new_figure(8.0, height * len(runs))
-        for ax, run in zip(fig.subplots(len(runs), 1, sharex=True), runs):
+        panels = fig.subplots(len(runs), 1, sharex=True, squeeze=False)[:, 0]
+        for ax, run in zip(panels, runs):
             plot(run, ax)
+        for ax in panels[:-1]:  # the shared length axis is labelled under the last panel only
+            ax.set_xlabel("")
         return fig
 
     return figs.save(name, draw, caption)
