@@ -42,10 +42,10 @@ from analysis import modal
 from analysis.controller_resolution import resolve_controller, resolved_position_gain
 from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily, damping_ratio
 from analysis.loop import loop_margins, proportional_gain_for_margin
+from analysis.quadrature import simpson_weights
 from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo, spool_tf
 from analysis.tension_feedback import SCHEDULE_LENGTHS_M
-from analysis.tension_search import simpson_weights
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 

@@ -79,6 +79,7 @@ from scipy.integrate import simpson
 
 from analysis import modal
 from analysis.lift import FAMILY_INPUTS, FAMILY_OUTPUTS, LiftFamily
+from analysis.quadrature import simpson_weights
 from analysis.tension_engagement import equivalent_step_kernel
 
 MIN_CABLE_MODE_DAMPING = 0.3  # resonant amplification 1/(2 zeta) below ~1.7
@@ -280,20 +281,6 @@ class _Batch:
 
 _BATCH_FIELDS = ("q", "stable", "attenuation", "mode_damping", "engagement_damping",
                  "piston_peak", "load_peak", "estimate_std", "drift_std", "drift_done")
-
-
-def simpson_weights(x: np.ndarray) -> np.ndarray:
-    """Weights w of scipy's Simpson rule on the nodes x: simpson(y, x=x) = w @ y (it is linear
-    in y); written out for an odd number of equally spaced nodes (composite Simpson), else
-    taken from scipy column by column."""
-    x = np.asarray(x, float)
-    h = np.diff(x)
-    if len(x) % 2 == 1 and len(x) > 2 and np.allclose(h, h[0], rtol=1e-9, atol=0.0):
-        w = np.full(len(x), 2.0)
-        w[1::2] = 4.0
-        w[0] = w[-1] = 1.0
-        return w * h[0] / 3.0
-    return np.array([simpson(e, x=x) for e in np.eye(len(x))])
 
 
 _NAMES = ("k_i", "k_pt", "t_f", "t_a")

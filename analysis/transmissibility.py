@@ -32,8 +32,8 @@ from scipy.optimize import brentq
 
 from analysis import modal, sensing
 from analysis.lift import FAMILY_INPUTS, LiftFamily
+from analysis.quadrature import simpson_weights
 from analysis.servo import ServoLinearization
-from analysis.tension_search import simpson_weights
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 

@@ -12,15 +12,11 @@ import pytest
 from analysis import modal
 from analysis.lift import LiftFamily, lift_system
 from analysis.loop import proportional_gain_for_margin
+from analysis.quadrature import simpson_weights
 from analysis.sea_inputs import tip_heave_spectrum
 from analysis.servo import linearize_servo
 from analysis.tension_feedback import tension_design_at
-from analysis.tension_search import (
-    CONSTRAINTS,
-    TensionSearch,
-    margin_factors,
-    simpson_weights,
-)
+from analysis.tension_search import CONSTRAINTS, TensionSearch, margin_factors
 from hcctrl.config import load_config
 from hcctrl.controller import ControllerGains
 
