@@ -29,7 +29,7 @@ import math
 import control as ct
 import numpy as np
 
-from analysis.servo import ServoLinearization, servo_state_space, spool_tf
+from analysis.servo import ServoLinearization, servo_matrices, servo_state_space, spool_tf
 from hcctrl.config import Config
 from hcctrl.controller import ControllerGains
 from hcctrl.dimensioning import cable_load_mass, cable_stiffness
@@ -141,8 +141,7 @@ def open_loop_plant(config: Config, lin: ServoLinearization, k_p: float, length_
     dynamics (y'' = w_s^2 (x_v,cmd - y) - 2 zeta_s w_s y', x_v = y) when configured.
     Inputs z_tip [m], x_t [m], u_v [m]; outputs z_lo [m], x_p [m], F_c [N].
     """
-    servo = servo_state_space(lin)
-    a_s, b_s = np.asarray(servo.A, float), np.asarray(servo.B, float)
+    a_s, b_s = servo_matrices(lin)
     b_xv, b_fl = b_s[:, 0], b_s[:, 1]
     k_c = float(cable_stiffness(config, length_m))
     mass = float(cable_load_mass(config, length_m))

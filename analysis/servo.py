@@ -5,7 +5,8 @@ the flow-pressure coefficient K_c (6.29). With the symmetric cylinder (6.28) and
 equation of motion (6.31) this gives two equivalent linear models of x_p:
 
 * :func:`servo_state_space` -- the linear model (6.30)-(6.32) itself, states (x_p, v_p, p_L),
-  inputs (x_v, F_L), output x_p; used wherever the servo is interconnected with other parts;
+  inputs (x_v, F_L), output x_p; used wherever the servo is interconnected with other parts
+  (its matrices alone, :func:`servo_matrices`, where a model is assembled directly);
 * :func:`servo_transfer_functions` -- its closed form (6.33), x_p/x_v and x_p/F_L, which drops
   the term B_p K_ce / A_p^2 << 1 from the static gain, as the thesis does.
 
@@ -281,15 +282,20 @@ def servo_transfer_functions(lin: ServoLinearization,
                                   load_to_piston=load)
 
 
-def servo_state_space(lin: ServoLinearization) -> ct.StateSpace:
-    """The linear servo model (6.30)-(6.32) as a state-space system.
-
-    States (x_p [m], v_p [m/s], p_L [MPa]), inputs (x_v [m], F_L [N]), output x_p [m]. The
-    pressure state is in MPa only to keep the matrix well scaled.
+def servo_matrices(lin: ServoLinearization) -> tuple[np.ndarray, np.ndarray]:
+    """A and B of the linear servo model (6.30)-(6.32) (:func:`servo_state_space`), as
+    arrays: what assembling a larger model needs, without a python-control system.
 
     Parameters
     ----------
     lin : ServoLinearization
+
+    Returns
+    -------
+    a : ndarray (3, 3)
+        States (x_p [m], v_p [m/s], p_L [MPa]).
+    b : ndarray (3, 2)
+        Inputs (x_v [m], F_L [N]).
     """
     mpa = 1.0e6
     a_p, m_t, b_p = lin.piston_area_m2, lin.moving_mass_kg, lin.damping_N_s_m
@@ -300,6 +306,20 @@ def servo_state_space(lin: ServoLinearization) -> ct.StateSpace:
         [0.0, -c_p * a_p / mpa, -c_p * lin.K_ce_m3_s_Pa],  # (6.30) with (6.32)
     ])
     b = np.array([[0.0, 0.0], [0.0, -1.0 / m_t], [c_p * lin.K_q_m2_s / mpa, 0.0]])
-    c = np.array([[1.0, 0.0, 0.0]])
-    return ct.ss(a, b, c, np.zeros((1, 2)), states=["x_p", "v_p", "p_L_MPa"],
-                 inputs=["x_v", "F_L"], outputs=["x_p"], name="servo_linear_model")
+    return a, b
+
+
+def servo_state_space(lin: ServoLinearization) -> ct.StateSpace:
+    """The linear servo model (6.30)-(6.32) as a state-space system.
+
+    States (x_p [m], v_p [m/s], p_L [MPa]), inputs (x_v [m], F_L [N]), output x_p [m]. The
+    pressure state is in MPa only to keep the matrix well scaled.
+
+    Parameters
+    ----------
+    lin : ServoLinearization
+    """
+    a, b = servo_matrices(lin)
+    return ct.ss(a, b, np.array([[1.0, 0.0, 0.0]]), np.zeros((1, 2)),
+                 states=["x_p", "v_p", "p_L_MPa"], inputs=["x_v", "F_L"], outputs=["x_p"],
+                 name="servo_linear_model")
