@@ -61,12 +61,14 @@ def cache_lock(wait_s: float = COMPILE_WAIT_S) -> Iterator[bool]:
     is held.
 
     A process waiting longer than ``wait_s`` (the holder stopped, say) goes on without it, as
-    does one where the lock cannot be taken (no ``fcntl``: not POSIX; the file not openable).
+    does one where the lock cannot be taken (no ``fcntl``: not POSIX; the file not openable,
+    or a symlink, which is not followed).
     The lock is the kernel's (``flock``): it ends with its process, however that ends.
     """
     try:
         import fcntl
-        fd = os.open(lock_path(), os.O_RDONLY | os.O_CREAT, 0o644)
+        # not through a symlink: the temporary folder is shared, the link could be anyone's
+        fd = os.open(lock_path(), os.O_RDONLY | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
     except (ImportError, OSError):
         yield False
         return

@@ -115,3 +115,21 @@ def test_with_the_jit_disabled_there_is_no_machine_code_to_get(monkeypatch):
 
     monkeypatch.setattr("sim.compiled.cache_lock", no_lock)
     compiled_for(plain, (1.0,))
+
+
+def test_a_symlink_in_place_of_the_lock_file_is_not_followed(tmp_path, monkeypatch):
+    """The lock file lies in the shared temporary folder: a symlink there (anyone's) is not
+    followed, nothing is created where it points, and the caller goes on without the lock."""
+    from sim.compiled import lock_path
+
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))  # a lock file of its own
+    target = tmp_path / "elsewhere"
+    link = lock_path()
+    link.unlink(missing_ok=True)
+    link.symlink_to(target)
+    try:
+        with cache_lock(wait_s=0.0) as held:
+            assert not held
+        assert not target.exists()
+    finally:
+        link.unlink()
