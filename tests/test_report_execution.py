@@ -256,3 +256,50 @@ def test_a_pool_abandoned_while_it_starts_is_not_waited_for(tmp_path):
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split("\n")[:2] == ["terminated closed", "starter ended 0"], done.stdout
+
+
+_INTERRUPTED = """
+import signal
+from hcctrl.app.report.execution import WorkerPool
+pool = WorkerPool(1, preload=("marked_preload",))
+try:
+    signal.pause()  # until Ctrl-C
+except KeyboardInterrupt:
+    pool.terminate()
+    print("interrupted", flush=True)
+"""
+_MARKED_PRELOAD = """
+import time
+from pathlib import Path
+Path(MARK).write_text("importing")
+while not Path(GATE).exists():
+    time.sleep(0.02)
+"""
+
+
+@pytest.mark.skipif(not hasattr(signal, "pthread_sigmask"), reason="needs POSIX signal masks")
+def test_ctrl_c_while_the_fork_server_imports_is_answered_by_the_report_alone(tmp_path):
+    """Ctrl-C (SIGINT to the whole process group) in the first seconds, while the fork server
+    still imports the numerical stack: the report ends quietly, and the fork server prints no
+    KeyboardInterrupt traceback (it inherits SIGINT blocked from the thread that starts it; it
+    used to die of the signal inside its imports, tracebacks after "interrupted")."""
+    mark, gate = tmp_path / "mark", tmp_path / "gate"
+    (tmp_path / "marked_preload.py").write_text(
+        f"MARK, GATE = {str(mark)!r}, {str(gate)!r}\n" + _MARKED_PRELOAD)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(tmp_path), os.path.dirname(os.path.dirname(__file__))])}
+    proc = subprocess.Popen([sys.executable, "-c", _INTERRUPTED], env=env, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60.0
+        while not mark.exists() and time.monotonic() < deadline:
+            time.sleep(0.02)
+        assert mark.exists(), "the fork server imports the preload"
+        os.killpg(proc.pid, signal.SIGINT)
+        assert proc.wait(timeout=30) == 0
+    finally:
+        gate.write_text("open")  # the fork server ends once its imports are done
+    out, err = proc.communicate(timeout=60)
+    assert out == "interrupted\n"
+    assert err == ""

@@ -43,6 +43,7 @@ import threading
 import time
 import traceback
 from dataclasses import dataclass
+from multiprocessing import resource_tracker
 from multiprocessing.connection import Connection, wait
 from multiprocessing.reduction import ForkingPickler
 from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
@@ -233,7 +234,10 @@ def _worker_main(conn: Connection, preload: tuple[str, ...]) -> None:
     for name in preload:  # import the numerical stack while the parent plans
         importlib.import_module(name)
     while True:
-        job = conn.recv()
+        try:
+            job = conn.recv()
+        except EOFError:  # the report ended (interrupted) before it could give us a task
+            return
         if job is None:
             return
         key, function, args = job
@@ -302,6 +306,14 @@ class WorkerPool:
         self._starter.start()
 
     def _start(self, workers: int, preload: tuple[str, ...]) -> None:
+        # Ctrl-C reaches the whole process group. A process inherits the signal mask of the
+        # thread that starts it: with SIGINT blocked here, neither the fork server (its
+        # preload imports run before it ignores SIGINT) nor a worker ever sees it, and only
+        # this process answers it, quietly. multiprocessing starts its resource tracker the
+        # same way but unblocks SIGINT after: it is started first.
+        if hasattr(signal, "pthread_sigmask"):
+            resource_tracker.ensure_running()
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         # set while the workers start, which copy the environment (whether this process's own
         # libraries, loading meanwhile, see them does not matter: its computing is the workers')
         unset = [name for name in ONE_THREAD if name not in os.environ]
