@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import signal
+
 import pytest
 
 from hcctrl.config import Config, load_config
@@ -33,6 +35,17 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
         if "baseline_report" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.xdist_group(REPORT_GROUP))
+
+
+@pytest.fixture()
+def sigint_as_at_a_terminal():
+    """Child processes started in the test get Ctrl-C (SIGINT) at its default, as a command
+    typed at a terminal does: an exec resets a handler but keeps an ignore, and a test run
+    started with SIGINT ignored (``nohup``, or ``&`` in a shell without job control) would
+    hand that ignore to the command under test, which then (rightly) keeps ignoring it."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
 
 
 @pytest.fixture(scope="session")

@@ -278,7 +278,8 @@ while not Path(GATE).exists():
 
 
 @pytest.mark.skipif(not hasattr(signal, "pthread_sigmask"), reason="needs POSIX signal masks")
-def test_ctrl_c_while_the_fork_server_imports_is_answered_by_the_report_alone(tmp_path):
+def test_ctrl_c_while_the_fork_server_imports_is_answered_by_the_report_alone(
+        tmp_path, sigint_as_at_a_terminal):
     """Ctrl-C (SIGINT to the whole process group) in the first seconds, while the fork server
     still imports the numerical stack: the report ends quietly, and the fork server prints no
     KeyboardInterrupt traceback (it inherits SIGINT blocked from the thread that starts it; it

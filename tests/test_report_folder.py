@@ -124,7 +124,8 @@ def test_report_folder_honours_the_umask(tmp_path, umask):
 
 @pytest.mark.parametrize("signum, status", [(signal.SIGTERM, 128 + signal.SIGTERM),
                                             (signal.SIGINT, 130)])
-def test_a_signal_mid_report_leaves_no_staging_folder(tmp_path, signum, status):
+def test_a_signal_mid_report_leaves_no_staging_folder(tmp_path, signum, status,
+                                                     sigint_as_at_a_terminal):
     """SIGTERM to the report, or Ctrl-C (SIGINT to its whole process group, the worker
     processes included), after its first progress line, while the workers compute: the run ends
     at once with status 128 + 15 or 130 and removes its staging folder, and nothing is written

@@ -555,7 +555,8 @@ def _interrupted_sweep(out: Path, second: bool):
 
 
 @pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads /proc (Linux)")
-def test_two_ctrl_c_while_the_workers_start_end_quietly(tmp_path):
+def test_two_ctrl_c_while_the_workers_start_end_quietly(tmp_path,
+                                                        sigint_as_at_a_terminal):
     status, err = _interrupted_sweep(tmp_path / "s", second=True)
     assert status == 130, err
     assert "Traceback" not in err and "BrokenProcessPool" not in err
@@ -563,9 +564,28 @@ def test_two_ctrl_c_while_the_workers_start_end_quietly(tmp_path):
     assert "cells stored in" in err and "continues" in err
 
 
+def test_a_sweep_started_ignoring_ctrl_c_keeps_ignoring_it_while_its_workers_start():
+    """A sweep started with SIGINT ignored (nohup, a background job) is not made interruptible
+    by the deferral around the workers' start: a SIGINT inside it is not raised after."""
+    import os
+    import signal
+
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        try:
+            with executor._interrupt_deferred():
+                os.kill(os.getpid(), signal.SIGINT)
+        except KeyboardInterrupt:
+            pytest.fail("the ignored Ctrl-C was raised when the block ended")
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads /proc (Linux)")
-def test_ctrl_c_while_the_workers_start_finishes_them_and_resumes_to_the_same_results(tmp_path):
+def test_ctrl_c_while_the_workers_start_finishes_them_and_resumes_to_the_same_results(
+        tmp_path, sigint_as_at_a_terminal):
     status, err = _interrupted_sweep(tmp_path / "part", second=False)
     assert status == 130 and "Traceback" not in err, err
     argv = ["sweep", "--hs", "1,2,3", "--tp", "6", "--gains", "configured", *SHORT,

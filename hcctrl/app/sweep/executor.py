@@ -46,10 +46,13 @@ def _interrupt_deferred() -> Iterator[None]:
     never fed (which then prints a traceback). A Ctrl-C inside the block is recorded and
     raised as KeyboardInterrupt when the block ends. SIGINT is also blocked in this thread: a
     worker process inherits the signal mask of the thread that starts it, so it never sees
-    Ctrl-C, not even while it imports, before its initializer can ignore SIGINT.
+    Ctrl-C, not even while it imports, before its initializer can ignore SIGINT. A process
+    started with SIGINT ignored (``nohup``, a background job) keeps ignoring it: nothing to
+    defer.
     """
-    if threading.current_thread() is not threading.main_thread() or not hasattr(
-            signal, "pthread_sigmask"):  # only the main thread has Python signal handlers
+    if (threading.current_thread() is not threading.main_thread()  # only it has handlers
+            or not hasattr(signal, "pthread_sigmask")
+            or signal.getsignal(signal.SIGINT) is signal.SIG_IGN):
         yield
         return
     caught: list[int] = []
