@@ -43,11 +43,11 @@ import threading
 import time
 import traceback
 from dataclasses import dataclass
-from multiprocessing import resource_tracker
 from multiprocessing.connection import Connection, wait
 from multiprocessing.reduction import ForkingPickler
 from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 
+from hcctrl.app.interrupts import block_ctrl_c_for_new_processes
 from hcctrl.app.report.progress import Progress
 
 if TYPE_CHECKING:
@@ -306,14 +306,7 @@ class WorkerPool:
         self._starter.start()
 
     def _start(self, workers: int, preload: tuple[str, ...]) -> None:
-        # Ctrl-C reaches the whole process group. A process inherits the signal mask of the
-        # thread that starts it: with SIGINT blocked here, neither the fork server (its
-        # preload imports run before it ignores SIGINT) nor a worker ever sees it, and only
-        # this process answers it, quietly. multiprocessing starts its resource tracker the
-        # same way but unblocks SIGINT after: it is started first.
-        if hasattr(signal, "pthread_sigmask"):
-            resource_tracker.ensure_running()
-            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        block_ctrl_c_for_new_processes()  # this thread only starts them: for good
         # set while the workers start, which copy the environment (whether this process's own
         # libraries, loading meanwhile, see them does not matter: its computing is the workers')
         unset = [name for name in ONE_THREAD if name not in os.environ]

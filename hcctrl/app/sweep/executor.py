@@ -16,6 +16,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, as_
 from contextlib import contextmanager
 from typing import Callable, Iterator, Sequence
 
+from hcctrl.app.interrupts import block_ctrl_c_for_new_processes
 from hcctrl.app.runs import warm_up
 from hcctrl.app.sweep.cell import CellRecord, run_cell
 from hcctrl.app.sweep.grid import Cell, SweepGrid
@@ -44,11 +45,11 @@ def _interrupt_deferred() -> Iterator[None]:
 
     Starting a worker is not atomic: interrupted half-way, the pool is left with a process it
     never fed (which then prints a traceback). A Ctrl-C inside the block is recorded and
-    raised as KeyboardInterrupt when the block ends. SIGINT is also blocked in this thread: a
-    worker process inherits the signal mask of the thread that starts it, so it never sees
-    Ctrl-C, not even while it imports, before its initializer can ignore SIGINT. A process
-    started with SIGINT ignored (``nohup``, a background job) keeps ignoring it: nothing to
-    defer.
+    raised as KeyboardInterrupt when the block ends. SIGINT is also blocked in this thread
+    (:func:`hcctrl.app.interrupts.block_ctrl_c_for_new_processes`), so that a worker started
+    in the block never sees Ctrl-C, not even while it imports, before its initializer can
+    ignore SIGINT. A process started with SIGINT ignored (``nohup``, a background job) keeps
+    ignoring it: nothing to defer.
     """
     if (threading.current_thread() is not threading.main_thread()  # only it has handlers
             or not hasattr(signal, "pthread_sigmask")
@@ -57,7 +58,7 @@ def _interrupt_deferred() -> Iterator[None]:
         return
     caught: list[int] = []
     handler = signal.signal(signal.SIGINT, lambda signum, frame: caught.append(signum))
-    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    mask = block_ctrl_c_for_new_processes()
     try:
         yield
     finally:
