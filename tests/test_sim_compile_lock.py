@@ -27,7 +27,7 @@ def add_one(x):
 HOLDER = """
 import sys
 from numba import float64
-from sim.compiled import cache_lock, compiled_for
+from sim.compiled import cache_lock
 with cache_lock() as held:
     print("held" if held else "not held", flush=True)
     sys.stdin.readline()
@@ -100,7 +100,6 @@ def test_a_process_arriving_while_another_compiles_waits_and_loads_its_cache(tmp
             if proc is not None and proc.poll() is None:
                 proc.kill()
                 proc.wait()
-
 
 
 def test_with_the_jit_disabled_there_is_no_machine_code_to_get(monkeypatch):
