@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import stat
 import sys
 import tempfile
 import time
@@ -62,14 +63,20 @@ def cache_lock(wait_s: float = COMPILE_WAIT_S) -> Iterator[bool]:
 
     A process waiting longer than ``wait_s`` (the holder stopped, say) goes on without it, as
     does one where the lock cannot be taken (no ``fcntl``: not POSIX; the file not openable,
-    or a symlink, which is not followed).
+    or not a regular file: a symlink is not followed, a FIFO not waited on).
     The lock is the kernel's (``flock``): it ends with its process, however that ends.
     """
     try:
         import fcntl
-        # not through a symlink: the temporary folder is shared, the link could be anyone's
-        fd = os.open(lock_path(), os.O_RDONLY | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+        # the temporary folder is shared and what lies there could be anyone's: not through a
+        # symlink, and without blocking (opening a FIFO waits for a writer)
+        flags = os.O_RDONLY | os.O_CREAT | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0)
+        fd = os.open(lock_path(), flags, 0o644)
     except (ImportError, OSError):
+        yield False
+        return
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
         yield False
         return
     try:

@@ -9,7 +9,10 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 from pathlib import Path
+
+import pytest
 
 from sim.compiled import cache_lock, compiled_for
 
@@ -132,3 +135,32 @@ def test_a_symlink_in_place_of_the_lock_file_is_not_followed(tmp_path, monkeypat
         assert not target.exists()
     finally:
         link.unlink()
+
+
+def test_a_fifo_in_place_of_the_lock_file_is_not_waited_on(tmp_path, monkeypatch):
+    """A FIFO at the lock file's name (anyone's, in the shared temporary folder) would block
+    the open until a writer came: it is not waited on, the caller goes on without the lock."""
+    from sim.compiled import lock_path
+
+    if not hasattr(os, "mkfifo"):
+        pytest.skip("no FIFOs on this system")
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))  # a lock file of its own
+    fifo = lock_path()
+    fifo.unlink(missing_ok=True)
+    os.mkfifo(fifo)
+    held = []
+
+    def take() -> None:
+        with cache_lock(wait_s=0.0) as got:
+            held.append(got)
+
+    taker = threading.Thread(target=take, daemon=True)
+    try:
+        taker.start()
+        taker.join(timeout=10.0)
+        assert not taker.is_alive(), "the open waits for a writer of the FIFO"
+        assert held == [False]
+    finally:
+        if taker.is_alive():  # release it: a writer's open ends the reader's wait
+            os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
+        fifo.unlink()
