@@ -222,8 +222,11 @@ def test_a_killed_sweep_process_resumes_to_the_same_results(tmp_path):
     import sys
     import time
 
+    # 120 s runs: shorter than a measured engagement phase and its transient after it, so the
+    # tension feedback engages at t = 0 on the believed load mass (as in SHORT)
     argv = ["sweep", "--hs", "1:4:1", "--tp", "6,8", "--length", "500", "--workers", "1",
-            "--set", "sim.duration_s=120", "--set", "sim.transient_s=60"]
+            "--set", "sim.duration_s=120", "--set", "sim.transient_s=60",
+            "--set", "controller.static_force_estimate=load-mass"]
     assert main([*argv, "--out", str(tmp_path / "whole")]) == 0
     part = tmp_path / "part"
     root = Path(__file__).resolve().parent.parent
