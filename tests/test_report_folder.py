@@ -8,13 +8,14 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
 import pytest
 
 from hcctrl.app.cli import main
-from hcctrl.app.report.output import MARKER, staged_folder
+from hcctrl.app.report.output import MARKER, Terminated, _raise_terminated, staged_folder
 from hcctrl.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -122,6 +123,32 @@ def test_report_folder_honours_the_umask(tmp_path, umask):
     assert (tmp_path / "out" / "figures").stat().st_mode & 0o777 == expected
 
 
+@pytest.mark.parametrize("signum, raised", [(signal.SIGTERM, Terminated),
+                                            (signal.SIGINT, KeyboardInterrupt)])
+def test_a_signal_while_staging_keeps_the_earlier_report_and_no_staging_folder(
+        tmp_path, signum, raised, sigint_as_at_a_terminal):
+    """SIGTERM (raised as :class:`Terminated`, exit status 128 + 15) or Ctrl-C arriving while a
+    report is being staged over an earlier one: the earlier report is left as it was and the
+    staging folder is removed (the report's cleanup, in this process; the whole command with
+    its workers is the slow test below)."""
+    if threading.current_thread() is not threading.main_thread():
+        pytest.skip("signal handlers run in the main thread only")
+    out = tmp_path / "rep"
+    with staged_folder(out) as stage:
+        (stage / "report.html").write_text("earlier")
+    with pytest.raises(raised) as caught:
+        with staged_folder(out) as stage:
+            (stage / "report.html").write_text("new")
+            os.kill(os.getpid(), signum)
+            time.sleep(10.0)  # the handler raises at once
+    if raised is Terminated:
+        assert caught.value.code == 128 + signal.SIGTERM
+    assert signal.getsignal(signal.SIGTERM) is not _raise_terminated  # handler put back
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]
+    assert (out / "report.html").read_text() == "earlier" and (out / MARKER).is_file()
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("signum, status", [(signal.SIGTERM, 128 + signal.SIGTERM),
                                             (signal.SIGINT, 130)])
 def test_a_signal_mid_report_leaves_no_staging_folder(tmp_path, signum, status,
@@ -129,7 +156,13 @@ def test_a_signal_mid_report_leaves_no_staging_folder(tmp_path, signum, status,
     """SIGTERM to the report, or Ctrl-C (SIGINT to its whole process group, the worker
     processes included), after its first progress line, while the workers compute: the run ends
     at once with status 128 + 15 or 130 and removes its staging folder, and nothing is written
-    there afterwards."""
+    there afterwards.
+
+    Slow: a whole ``hcctrl report`` in a process of its own, its fork server and two workers
+    each importing the numerical stack (about 10 s of CPU per signal, most of it imports). The
+    default suite checks the parts: the cleanup above, a Ctrl-C to the report's pool while its
+    fork server imports (``test_report_execution``), and the sweep's Ctrl-C as a whole command
+    (``test_sweep``)."""
     proc = subprocess.Popen([sys.executable, "-m", "hcctrl", "report", "--out", "rep"],
                             cwd=tmp_path, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL,
                             env={**os.environ, "PYTHONPATH": str(ROOT)}, start_new_session=True)
