@@ -9,6 +9,7 @@ command's own rule (:mod:`hcctrl.app.output_folder`, :mod:`hcctrl.app.output_fil
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 from hcctrl.errors import ConfigError
@@ -38,6 +39,36 @@ def prepare_output_directory(directory: str | Path, *, field: str = "--out") -> 
     except OSError as exc:
         raise ConfigError(field, str(directory),
                           f"expected a directory that can be created ({exc.strerror})") from None
-    if not path.is_dir() or not os.access(path, os.W_OK | os.X_OK):
-        raise ConfigError(field, str(directory), "expected a writable directory")
+    if not path.is_dir():
+        raise ConfigError(field, str(directory), "expected a directory (it is a file)")
+    refused = creation_error(path)
+    if refused is not None:
+        raise ConfigError(field, str(directory),
+                          f"expected a writable directory ({refused.strerror})")
     return path
+
+
+def creation_error(folder: str | Path) -> OSError | None:
+    """Why a new file cannot be created in ``folder``, or None when it can.
+
+    A file is created there and removed again. ``os.access`` cannot tell: for root it answers
+    "writable" for every folder, also where the file system refuses new files (``/proc``,
+    ``/sys``, an NFS export that maps root to nobody), so the refusal came only after the work.
+
+    Parameters
+    ----------
+    folder : str or Path
+        An existing folder.
+
+    Returns
+    -------
+    OSError or None
+        The error that creating a file raised (its ``strerror`` says why).
+    """
+    try:
+        handle, probe = tempfile.mkstemp(prefix=".hcctrl-write-check-", dir=folder)
+    except OSError as exc:
+        return exc
+    os.close(handle)
+    os.unlink(probe)
+    return None

@@ -290,19 +290,42 @@ def design_once(monkeypatch):
     monkeypatch.setattr(_DESIGN_MODULE, "design", _design_once)
 
 
+@pytest.fixture
+def no_design(monkeypatch):
+    """Fail the test if the plot command computes its design."""
+    def forbidden(*args, **kwargs):
+        pytest.fail("the design was computed before --out was checked")
+
+    monkeypatch.setattr(_DESIGN_MODULE, "design", forbidden)
+
+
 @pytest.mark.parametrize("command", PLOTS)
 @pytest.mark.parametrize("out, fragment", [
     ("missing/fig.png", "existing folder"),
     ("fig.bogus", "ending in one of"),
-    ("/proc/fig.png", "writable"),  # nobody, not even root, creates files in /proc
+    # nobody, not even root, creates files in /proc (for root os.access says it could: the
+    # refusal used to come after the design and the drawing)
+    ("/proc/fig.png", "writable"),
 ])
-def test_bad_figure_paths_are_one_line_before_computing(tmp_path, monkeypatch, capsys, design_once,
+def test_bad_figure_paths_are_one_line_before_computing(tmp_path, monkeypatch, capsys, no_design,
                                                         command, out, fragment):
     monkeypatch.chdir(tmp_path)
     if out.startswith("/proc") and not os.path.isdir("/proc"):
         pytest.skip("no /proc on this system")
     assert fragment in _one_line_exit_2([command, "--out", out], capsys)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/fdinfo"), reason="needs Linux's /proc")
+def test_a_folder_that_takes_no_new_files_is_found_by_creating_one(tmp_path):
+    """An output folder is checked by creating a file in it (and removing it), not by
+    ``os.access``, which says "writable" to root for /proc too."""
+    from hcctrl.output_directory import creation_error, prepare_output_directory
+
+    assert creation_error(tmp_path) is None and list(tmp_path.iterdir()) == []
+    assert isinstance(creation_error("/proc/self/fdinfo"), OSError)
+    with pytest.raises(ConfigError, match="expected a writable directory"):
+        prepare_output_directory("/proc/self/fdinfo")
 
 
 @pytest.mark.parametrize("out, written", [

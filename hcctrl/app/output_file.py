@@ -16,6 +16,7 @@ import os
 from pathlib import Path
 
 from hcctrl.errors import ConfigError
+from hcctrl.output_directory import creation_error
 
 
 def resolve_output_file(given: str | Path, field: str, default_name: str,
@@ -56,7 +57,11 @@ def resolve_output_file(given: str | Path, field: str, default_name: str,
     if not parent.is_dir():
         raise ConfigError(field, str(given), f"expected a file in an existing folder "
                           f"({parent} does not exist)")
-    if not os.access(parent, os.W_OK | os.X_OK) or (path.exists() and not os.access(path, os.W_OK)):
+    refused = creation_error(parent)
+    if refused is not None:
+        raise ConfigError(field, str(given), f"expected a writable file ({parent} takes no new "
+                          f"files: {refused.strerror})")
+    if path.exists() and not os.access(path, os.W_OK):
         raise ConfigError(field, str(given), f"expected a writable file ({path} cannot be "
                           "written: permission denied)")
     return path

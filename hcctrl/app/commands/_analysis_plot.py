@@ -26,12 +26,13 @@ def run_plot(name: str, args: argparse.Namespace, config: Config) -> int:
     matplotlib.use("Agg")
     from matplotlib.backend_bases import FigureCanvasBase
 
+    path = resolve_output_file(args.out, "--out", f"{name}.png",
+                               tuple(FigureCanvasBase.get_supported_filetypes()))
+    # the design stack is imported (seconds) only for a path that can be written
     from analysis.design import design
     from analysis.plots import FIGURES
     from hcctrl.plotting import save_figure
 
-    path = resolve_output_file(args.out, "--out", f"{name}.png",
-                               tuple(FigureCanvasBase.get_supported_filetypes()))
     fig = FIGURES[name](design(config))
     try:
         save_figure(fig, path)
