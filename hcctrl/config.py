@@ -31,6 +31,7 @@ from hcctrl.units import PA_PER_BAR
 KP_6DB = "6dB"  # controller.kp keyword: the 6 dB gain of (6.37)
 MIN_CABLE_LENGTH_M = 1.0  # shortest cable a run may haul in to (K_c = EA/L grows without bound)
 MIN_WINDOW_SAMPLES = 4  # output samples the analysis window needs (std, spectrum)
+MAX_RUN_S = 86400.0  # longest simulated time of a run, a lowering's included: a day [s]
 # the operability criteria of [criteria], judged by sim.judge (each a utilisation value / limit)
 CRITERIA = ("min_tension", "max_tension", "stroke", "spool", "load_heave", "stable")
 
@@ -443,7 +444,7 @@ class SensorConfig:
 class SimConfig:
     """Nonlinear verification run."""
 
-    duration_s: float = key("s", "simulated time", gt=0.0, le=86400.0)
+    duration_s: float = key("s", "simulated time", gt=0.0, le=MAX_RUN_S)
     dt_s: float = key("s", "fixed integration step", gt=0.0, le=0.05)
     ramp_s: float = key("s", "ramp-in time of the wave motion", ge=0.0)
     transient_s: float = key("s", "start of the analysis window (after the ramp-in transient)",

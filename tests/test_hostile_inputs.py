@@ -411,6 +411,16 @@ def test_a_window_count_that_grows_as_one_over_the_width_is_bounded(capsys, sett
     assert fragment in _one_line_exit_2(argv, capsys)
 
 
+@pytest.mark.parametrize("settings", [["lowering.speed_m_s=1e-4"], ["lowering.hold_s=86000"]])
+def test_a_lowering_longer_than_a_run_may_be_is_refused_naming_its_own_keys(capsys, settings):
+    """A slow payout (or a long hold) makes the lowering's derived run longer than
+    :data:`hcctrl.config.MAX_RUN_S`: refused on the lowering's keys, which the user set,
+    not on the derived sim.duration_s, which they did not."""
+    argv = ["lower"] + [a for s in settings for a in ("--set", s)]
+    err = _one_line_exit_2(argv, capsys)
+    assert "lowering.speed_m_s" in err and "at most 86400 s" in err and "sim.duration_s" not in err
+
+
 def test_a_noise_sample_finer_than_the_step_is_refused(capsys):
     err = _one_line_exit_2(["simulate", "--set", "sensor.noise_std_m=0.01",
                             "--set", "sensor.sample_time_s=1e-9"], capsys)

@@ -38,7 +38,7 @@ from analysis.tension_feedback import (
     TensionSchedule,
     tension_gain_schedule,
 )
-from hcctrl.config import MIN_WINDOW_SAMPLES, Config, LoweringConfig
+from hcctrl.config import MAX_RUN_S, MIN_WINDOW_SAMPLES, Config, LoweringConfig
 from hcctrl.controller import LOWERING_GAIN_MODES as GAIN_MODES
 from hcctrl.controller import ControllerGains, TensionGainTable
 from hcctrl.errors import ConfigError
@@ -150,10 +150,17 @@ def lowering_config(config: Config) -> Config:
     Raises
     ------
     ConfigError
-        When the lowering is shorter than ``sim.transient_s`` (nothing would be judged).
+        When the lowering is shorter than ``sim.transient_s`` (nothing would be judged) or
+        longer than a run may be (:data:`hcctrl.config.MAX_RUN_S`).
     """
     low = config.lowering
     duration = lowering_duration(config)
+    if duration > MAX_RUN_S:  # named by the lowering's own keys, not the derived duration
+        raise ConfigError("lowering.speed_m_s", low.speed_m_s,
+                          f"expected a lowering (payout + hold = {duration:.4g} s) of at most "
+                          f"{MAX_RUN_S:g} s: a faster lowering.speed_m_s, a shorter span "
+                          f"(lowering.start_length_m to end_length_m) or a shorter "
+                          f"lowering.hold_s")
     if duration <= config.sim.transient_s:
         raise ConfigError("lowering.speed_m_s", low.speed_m_s,
                           f"a lowering (payout + hold = {duration:g} s) longer than "
