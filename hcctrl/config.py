@@ -993,8 +993,11 @@ def _check_sensor_and_valve(c: Config) -> None:
 
 def _check_readable(field_name: str, path: str) -> None:
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise ConfigError(field_name, path, "expected a readable file (not found)")
+    if not p.is_file():
+        raise ConfigError(field_name, path, "expected a readable file (it is a folder, a device "
+                          "or a pipe, not a regular file)")
     try:
         with p.open("rb") as fh:
             fh.read(1)

@@ -425,3 +425,50 @@ def test_a_noise_sample_finer_than_the_step_is_refused(capsys):
     err = _one_line_exit_2(["simulate", "--set", "sensor.noise_std_m=0.01",
                             "--set", "sensor.sample_time_s=1e-9"], capsys)
     assert "sensor.sample_time_s" in err
+
+
+# --- a file without end ------------------------------------------------------------------------
+
+
+@pytest.fixture
+def small_file_limit(monkeypatch):
+    """The largest file hcctrl reads, 64 KiB for the test instead of 1 GiB."""
+    import hcctrl.metocean
+    import hcctrl.textfile
+
+    for module in (hcctrl.textfile, hcctrl.metocean):
+        monkeypatch.setattr(module, "MAX_FILE_BYTES", 1 << 16)
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
+@pytest.mark.parametrize("argv", [["config", "--config", "/dev/zero"],
+                                  ["sweep", "--scatter", "/dev/zero", "--out", "s"]])
+def test_a_file_without_end_is_refused_after_the_limit(tmp_path, monkeypatch, capsys,
+                                                      small_file_limit, argv):
+    """/dev/zero (or a multi-gigabyte mistake) given as a config or a scatter table: refused
+    in one line once :data:`hcctrl.textfile.MAX_FILE_BYTES` are read, instead of reading until
+    the memory is full (the process was killed)."""
+    monkeypatch.chdir(tmp_path)
+    assert "of at most 0.0625 MiB" in _one_line_exit_2(argv, capsys)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
+def test_a_motion_log_that_is_no_regular_file_is_named_so(capsys):
+    """A device (or folder) as the motion log is refused as what it is, not as "not found"."""
+    err = _one_line_exit_2(["simulate", "--set", "vessel.motion=file",
+                            "--set", "vessel.file=/dev/zero"], capsys)
+    assert "vessel.file" in err and "not a regular file" in err
+
+
+def test_a_gzip_hindcast_that_unpacks_beyond_the_limit_is_refused(tmp_path, small_file_limit):
+    """A small gzip file that unpacks to more than the limit (a "zip bomb"): refused once the
+    limit is unpacked."""
+    import gzip
+
+    from hcctrl.metocean import read_metocean
+
+    bomb = tmp_path / "hindcast.csv.gz"
+    bomb.write_bytes(gzip.compress(b"0" * (1 << 20)))
+    with pytest.raises(ConfigError, match="unpacked"):
+        read_metocean(bomb, "--hindcast")

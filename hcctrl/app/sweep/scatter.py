@@ -34,6 +34,7 @@ from hcctrl.config import Config
 from hcctrl.errors import ConfigError
 from hcctrl.sea_state import summarize_spectrum
 from hcctrl.spectra import spectrum_from_config
+from hcctrl.textfile import read_text
 
 PERIOD_KINDS = {"hs_m/tp_s": "tp", "hs_m/tz_s": "tz"}
 TP_OVER_TZ_BRACKET = (1.0, 2.0)  # T_p / T_z of every spectrum here (1.41 PM, ~1.2 gamma 5)
@@ -75,10 +76,7 @@ def read_scatter(path: str | Path) -> ScatterTable:
         return ConfigError("--scatter", str(path), f"expected a readable scatter CSV ({what}; "
                            "format: README, File formats)")
 
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise bad(getattr(exc, "strerror", None) or "not UTF-8 text") from None
+    text = read_text(path, "--scatter", "scatter CSV")
     rows = [[c.strip() for c in row] for row in csv.reader(
         ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#"))]
     if len(rows) < 2 or rows[0][0] not in PERIOD_KINDS:
