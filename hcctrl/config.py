@@ -29,7 +29,7 @@ from hcctrl.textfile import read_text
 from hcctrl.units import PA_PER_BAR
 
 KP_6DB = "6dB"  # controller.kp keyword: the 6 dB gain of (6.37)
-MIN_CABLE_LENGTH_M = 1.0  # shortest cable a run may haul in to (K_c = EA/L grows without bound)
+MIN_CABLE_LENGTH_M = 1.0  # shortest cable configured or hauled in to (K_c = EA/L grows without bound)
 MIN_WINDOW_SAMPLES = 4  # output samples the analysis window needs (std, spectrum)
 MAX_RUN_S = 86400.0  # longest simulated time of a run, a lowering's included: a day [s]
 # the operability criteria of [criteria], judged by sim.judge (each a utilisation value / limit)
@@ -141,7 +141,8 @@ class LoadConfig:
 class CableConfig:
     """Lifting wire (6.2-6.3)."""
 
-    length_m: float = key("m", "unstretched cable length L at the start of the run", gt=0.0,
+    length_m: float = key("m", "unstretched cable length L at the start of the run",
+                          ge=MIN_CABLE_LENGTH_M,
                           le=10000.0)
     ea_N: float = key("N", "axial stiffness E*A0", gt=0.0)
     mass_per_length_kg_m: float = key("kg/m", "cable mass per length (0 ignores cable mass, as "
@@ -168,7 +169,8 @@ class WinchConfig:
 
     speed_m_s: float = key("m/s", "payout speed, positive lowers the load", ge=-5.0, le=5.0)
     stop_length_m: float | None = key("m", "the winch stops when the cable reaches this length; "
-                                      "absent = it runs to the end of the run", gt=0.0,
+                                      "absent = it runs to the end of the run",
+                                      ge=MIN_CABLE_LENGTH_M,
                                       le=10000.0, optional=True)
     ramp_s: float = key("s", "the winch speed rises from rest to speed_m_s over this time "
                         "(raised cosine), and falls back to rest before stop_length_m "
@@ -396,9 +398,11 @@ class UncertaintyConfig:
                                    "0.05-0.2 for valve-controlled cylinders, Jelali & Kroll "
                                    "2003)", gt=0.0, le=1.0)
     damping_ratio_max: float = key("", "highest hydraulic damping ratio zeta_h", gt=0.0, le=1.0)
-    cable_length_min_m: float = key("m", "shortest cable length of the operation", gt=0.0,
+    cable_length_min_m: float = key("m", "shortest cable length of the operation",
+                                    ge=MIN_CABLE_LENGTH_M,
                                     le=10000.0)
-    cable_length_max_m: float = key("m", "longest cable length of the operation", gt=0.0,
+    cable_length_max_m: float = key("m", "longest cable length of the operation",
+                                    ge=MIN_CABLE_LENGTH_M,
                                     le=10000.0)
 
 
@@ -407,16 +411,17 @@ class LoweringConfig:
     """A whole deployment of ``hcctrl lower``: payout from start to end length, then a hold."""
 
     start_length_m: float = key("m", "unstretched cable length at the start of the lowering",
-                                gt=0.0, le=10000.0)
+                                ge=MIN_CABLE_LENGTH_M, le=10000.0)
     end_length_m: float = key("m", "cable length at which the winch stops (>= start_length_m)",
-                              gt=0.0, le=10000.0)
+                              ge=MIN_CABLE_LENGTH_M, le=10000.0)
     speed_m_s: float = key("m/s", "winch payout speed during the lowering (0: hold only)",
                            ge=0.0, le=5.0)
     hold_s: float = key("s", "time held at end_length_m after the winch stops", ge=0.0,
                         le=86400.0)
     window_m: float = key("m", "cable-length window of the per-window results", gt=0.0)
     fixed_length_m: float | None = key("m", "--gains fixed uses the scheduled tension gains of "
-                                       "this length; absent = end_length_m", gt=0.0,
+                                       "this length; absent = end_length_m",
+                                       ge=MIN_CABLE_LENGTH_M,
                                        le=10000.0, optional=True)
 
 

@@ -57,7 +57,7 @@ def test_round_trip_through_dict_is_identity():
 @pytest.mark.parametrize("item, field, fragment", [
     ("load.mass_kg=-1", "load.mass_kg", "> 0"),
     ("load.mass_kg=0", "load.mass_kg", "> 0"),
-    ("cable.length_m=0", "cable.length_m", "> 0"),
+    ("cable.length_m=0", "cable.length_m", ">= 1"),
     ("sea.hs_m=0", "sea.hs_m", "> 0"),
     ("sea.t1_s=-6", "sea.t1_s", "> 0"),
     ("sea.period_s=0", "sea.period_s", "> 0"),

@@ -267,6 +267,16 @@ def test_wamit_special_periods(tmp_path):
 
 # --- the design's pole-based stability limit: no endless bracket --------------------------------
 
+@pytest.mark.parametrize("key", ["cable.length_m", "lowering.start_length_m",
+                                 "uncertainty.cable_length_min_m"])
+def test_a_cable_shorter_than_a_metre_is_refused(capsys, key):
+    """K_c = EA/L overflowed to inf at L = 1e-300 m and the design ended in a LinAlgError
+    traceback; every cable length is >= :data:`hcctrl.config.MIN_CABLE_LENGTH_M`, as the
+    lengths a run hauls in to."""
+    err = _one_line_exit_2(["design", "--set", f"{key}=1e-300"], capsys)
+    assert key in err and ">= 1 " in err
+
+
 def test_absurd_leakage_ends_the_pole_search_with_a_clear_error(capsys):
     err = _one_line_exit_2(["design", "--set", "valve.external_leakage_m3_s_Pa=1e8"], capsys)
     assert "valve.external_leakage_m3_s_Pa" in err and "zeta_h" in err
