@@ -129,12 +129,14 @@ class CraneTipConfig:
 class LoadConfig:
     """Submerged load (6.4-6.5, table 6.2)."""
 
-    mass_kg: float = key("kg", "load mass M_lo", gt=0.0)
+    # upper bounds far beyond any crane's lift (100 000 t) or rope (EA 1e12 N): physical
+    # nonsense such as 1e300 kg ended the design in a singular-matrix traceback
+    mass_kg: float = key("kg", "load mass M_lo", gt=0.0, le=1e8)
     volume_m3: float = key("m3", "displaced volume V_disp", ge=0.0)
     water_density_kg_m3: float = key("kg/m3", "sea water density rho", gt=900.0, lt=1100.0)
     drag_coefficient: float = key("", "drag coefficient C_d in (6.5)", ge=0.0, le=10.0)
     projected_area_m2: float = key("m2", "projected area A_p in (6.5)", ge=0.0)
-    added_mass_kg: float = key("kg", "hydrodynamic added mass A_lo", ge=0.0)
+    added_mass_kg: float = key("kg", "hydrodynamic added mass A_lo", ge=0.0, le=1e8)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -144,7 +146,7 @@ class CableConfig:
     length_m: float = key("m", "unstretched cable length L at the start of the run",
                           ge=MIN_CABLE_LENGTH_M,
                           le=10000.0)
-    ea_N: float = key("N", "axial stiffness E*A0", gt=0.0)
+    ea_N: float = key("N", "axial stiffness E*A0", gt=0.0, le=1e12)
     mass_per_length_kg_m: float = key("kg/m", "cable mass per length (0 ignores cable mass, as "
                                       "the thesis does for resonance)", ge=0.0)
     submerged_mass_per_length_kg_m: float | None = key(

@@ -277,6 +277,15 @@ def test_a_cable_shorter_than_a_metre_is_refused(capsys, key):
     assert key in err and ">= 1 " in err
 
 
+@pytest.mark.parametrize("item, key", [("load.mass_kg=1e300", "load.mass_kg"),
+                                       ("load.added_mass_kg=1e300", "load.added_mass_kg"),
+                                       ("cable.ea_N=1e300", "cable.ea_N")])
+def test_a_load_or_rope_beyond_any_crane_is_refused(capsys, item, key):
+    """A 1e300 kg load ended the design in a singular-matrix traceback."""
+    err = _one_line_exit_2(["design", "--set", item], capsys)
+    assert key in err and "<= 1e+" in err
+
+
 def test_absurd_leakage_ends_the_pole_search_with_a_clear_error(capsys):
     err = _one_line_exit_2(["design", "--set", "valve.external_leakage_m3_s_Pa=1e8"], capsys)
     assert "valve.external_leakage_m3_s_Pa" in err and "zeta_h" in err
