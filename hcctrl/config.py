@@ -187,7 +187,9 @@ class SupplyConfig:
     pressure_bar: float = key("bar", "supply pressure p_s (reference of the swashplate loop)",
                               gt=0.0, le=1000.0)
     tank_pressure_bar: float = key("bar", "return (tank) gauge pressure", ge=0.0, le=50.0)
-    oil_bulk_modulus_Pa: float = key("Pa", "oil bulk modulus beta", gt=0.0)
+    # >= 1 MPa: mineral oil is about 1.4e9 Pa, still above 1e8 Pa with much entrained air;
+    # near zero the servo's pole search found no bracket (a ValueError traceback)
+    oil_bulk_modulus_Pa: float = key("Pa", "oil bulk modulus beta", ge=1e6)
     oil_density_kg_m3: float = key("kg/m3", "oil density", gt=0.0, le=2000.0)
     loss_time_s: float | None = key("s", "time of a loss-of-supply-pressure event; absent = none",
                                     ge=0.0, optional=True)
@@ -275,7 +277,7 @@ class ValveConfig:
     spool_frequency_hz: float | None = key("Hz", "natural frequency of the second-order spool "
                                            "dynamics x_v'' = w_s^2 (x_v,cmd - x_v) - 2 zeta_s "
                                            "w_s x_v'; absent = the spool follows its command "
-                                           "instantly", gt=0.0, le=1000.0, optional=True)
+                                           "instantly", ge=0.01, le=1000.0, optional=True)
     spool_damping_ratio: float = key("", "damping ratio zeta_s of the spool dynamics (used with "
                                      "spool_frequency_hz)", gt=0.0, le=5.0)
 

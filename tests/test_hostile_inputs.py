@@ -286,6 +286,16 @@ def test_a_load_or_rope_beyond_any_crane_is_refused(capsys, item, key):
     assert key in err and "<= 1e+" in err
 
 
+@pytest.mark.parametrize("item, key, fragment", [
+    ("supply.oil_bulk_modulus_Pa=1e-12", "supply.oil_bulk_modulus_Pa", ">= 1e+06"),
+    ("valve.spool_frequency_hz=1e-12", "valve.spool_frequency_hz", ">= 0.01")])
+def test_a_servo_without_stiffness_or_bandwidth_is_refused(capsys, item, key, fragment):
+    """Found by setting every numeric key to its bounds: an oil bulk modulus or a spool
+    frequency of 1e-12 ended the design in a root-bracketing ValueError traceback."""
+    err = _one_line_exit_2(["design", "--set", item], capsys)
+    assert key in err and fragment in err
+
+
 def test_absurd_leakage_ends_the_pole_search_with_a_clear_error(capsys):
     err = _one_line_exit_2(["design", "--set", "valve.external_leakage_m3_s_Pa=1e8"], capsys)
     assert "valve.external_leakage_m3_s_Pa" in err and "zeta_h" in err
