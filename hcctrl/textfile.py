@@ -55,24 +55,13 @@ def read_bytes(path: str | Path, field: str, what: str) -> bytes:
 
 
 def read_text(path: str | Path, field: str, what: str) -> str:
-    """The text of a UTF-8 file (a leading byte-order mark dropped).
-
-    Parameters
-    ----------
-    path : str or Path
-    field : str
-        Config field or option named in errors, e.g. ``"vessel.rao"``.
-    what : str
-        What the file should be, in words, e.g. ``"CSV motion log"``.
-
-    Returns
-    -------
-    str
+    """The text of a UTF-8 file (a leading byte-order mark dropped): :func:`read_bytes`
+    (the same parameters, e.g. ``field="vessel.rao"``, ``what="CSV motion log"``), decoded.
 
     Raises
     ------
     ConfigError
-        The file cannot be read, is larger than :data:`MAX_FILE_BYTES`, or is not UTF-8 text.
+        As :func:`read_bytes`, or the file is not UTF-8 text.
     """
     data = read_bytes(path, field, what)
     try:
