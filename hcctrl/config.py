@@ -70,15 +70,17 @@ class SeaConfig:
                         "jonswap = DNV-RP-C205 in hs_m, tp_s, gamma; torsethaugen = double peak "
                         "in hs_m, tp_s", choices=("mpm", "pm", "jonswap", "torsethaugen"))
     hs_m: float = key("m", "significant wave height H_1/3", gt=0.0, le=30.0)
-    t1_s: float = key("s", "mean wave period T1 = 2 pi m0/m1 (2.4), used by mpm", gt=0.0, le=40.0)
+    # wave periods >= 1 s: below, a spectrum's energy lies beyond the frequencies the vessel
+    # and the design integrate over (m0 = 0: the robust design divided by zero)
+    t1_s: float = key("s", "mean wave period T1 = 2 pi m0/m1 (2.4), used by mpm", ge=1.0, le=40.0)
     tp_s: float | None = key("s", "peak period T_p, required by pm, jonswap and torsethaugen",
-                             gt=0.0, le=40.0, optional=True)
+                             ge=1.0, le=40.0, optional=True)
     torsethaugen_variant: str = key("", "Torsethaugen model: 2004 = Torsethaugen & Haver "
                                     "simplified form of DNV-RP-C205 3.5.7; 1996 = Torsethaugen "
                                     "(1996), as in Perez and MSS", choices=("2004", "1996"))
     gamma: float | None = key("", "JONSWAP peak enhancement; absent = the DNV-RP-C205 rule",
                               ge=1.0, le=10.0, optional=True)
-    period_s: float = key("s", "regular-wave period", gt=0.0, le=40.0)
+    period_s: float = key("s", "regular-wave period", ge=1.0, le=40.0)
     amplitude_m: float = key("m", "regular-wave amplitude", gt=0.0, le=20.0)
     heading_deg: float = key("deg", "wave propagation direction relative to the bow "
                              "(x axis), 180 = head seas", ge=-360.0, le=360.0)

@@ -296,6 +296,17 @@ def test_a_servo_without_stiffness_or_bandwidth_is_refused(capsys, item, key, fr
     assert key in err and fragment in err
 
 
+@pytest.mark.parametrize("item, key", [("sea.t1_s=0.1", "sea.t1_s"),
+                                       ("sea.tp_s=0.1", "sea.tp_s"),
+                                       ("sea.period_s=0.1", "sea.period_s")])
+def test_a_wave_period_below_a_second_is_refused(capsys, item, key):
+    """A 0.1 s sea put all its energy above the frequencies integrated over (m0 = 0) and
+    ``design --robust`` ended in a ZeroDivisionError traceback."""
+    err = _one_line_exit_2(["design", "--robust", "--set", "sea.spectrum=jonswap", "--set", item],
+                           capsys)
+    assert key in err and ">= 1 " in err
+
+
 def test_absurd_leakage_ends_the_pole_search_with_a_clear_error(capsys):
     err = _one_line_exit_2(["design", "--set", "valve.external_leakage_m3_s_Pa=1e8"], capsys)
     assert "valve.external_leakage_m3_s_Pa" in err and "zeta_h" in err
