@@ -423,7 +423,7 @@ class LoweringConfig:
     speed_m_s: float = key("m/s", "winch payout speed during the lowering (0: hold only)",
                            ge=0.0, le=5.0)
     hold_s: float = key("s", "time held at end_length_m after the winch stops", ge=0.0,
-                        le=86400.0)
+                        le=MAX_RUN_S)
     window_m: float = key("m", "cable-length window of the per-window results", gt=0.0)
     fixed_length_m: float | None = key("m", "--gains fixed uses the scheduled tension gains of "
                                        "this length; absent = end_length_m",

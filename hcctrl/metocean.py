@@ -33,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
+from hcctrl import textfile
 from hcctrl.errors import ConfigError
-from hcctrl.textfile import MAX_FILE_BYTES, read_bytes
 
 CSV_COLUMNS = ("time", "hs_m", "tp_s")
 NDBC_MISSING_TEXT = "MM"
@@ -96,12 +96,12 @@ def _decode(data: bytes, field: str, path: str | Path) -> str:
     if data[:2] == b"\x1f\x8b":
         try:
             with gzip.GzipFile(fileobj=io.BytesIO(data)) as unpacked:
-                data = unpacked.read(MAX_FILE_BYTES + 1)
+                data = unpacked.read(textfile.MAX_FILE_BYTES + 1)
         except (OSError, EOFError) as exc:
             raise _error(field, path, None, f"expected a readable gzip file ({exc})") from None
-        if len(data) > MAX_FILE_BYTES:
+        if len(data) > textfile.MAX_FILE_BYTES:
             raise _error(field, path, None, f"expected a gzip file of at most "
-                         f"{MAX_FILE_BYTES / 2**20:g} MiB unpacked")
+                         f"{textfile.MAX_FILE_BYTES / 2**20:g} MiB unpacked")
     if data.startswith(_UTF16_32_BOMS):
         raise _error(field, path, 1, "expected UTF-8 text (the file is UTF-16 or UTF-32: save "
                      "it as UTF-8)")
@@ -133,7 +133,7 @@ def read_metocean(path: str | Path, field: str = "--hindcast") -> MetoceanSeries
         Unreadable, not UTF-8, not in either format, a bad value or time, times not strictly
         increasing, or fewer than two records left.
     """
-    lines = _decode(read_bytes(path, field, "metocean file"), field, path).splitlines()
+    lines = _decode(textfile.read_bytes(path, field, "metocean file"), field, path).splitlines()
     first = next((ln for ln in lines if ln.strip()), "")
     tokens = first.lstrip("#").split()
     if tokens and tokens[0] in ("YY", "YYYY") and "WVHT" in tokens:

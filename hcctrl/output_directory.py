@@ -69,6 +69,8 @@ def creation_error(folder: str | Path) -> OSError | None:
         handle, probe = tempfile.mkstemp(prefix=".hcctrl-write-check-", dir=folder)
     except OSError as exc:
         return exc
-    os.close(handle)
-    os.unlink(probe)
+    try:
+        os.close(handle)
+    finally:  # removed whatever happens: the folder may be the user's
+        os.unlink(probe)
     return None

@@ -473,11 +473,9 @@ def test_a_noise_sample_finer_than_the_step_is_refused(capsys):
 @pytest.fixture
 def small_file_limit(monkeypatch):
     """The largest file hcctrl reads, 64 KiB for the test instead of 1 GiB."""
-    import hcctrl.metocean
     import hcctrl.textfile
 
-    for module in (hcctrl.textfile, hcctrl.metocean):
-        monkeypatch.setattr(module, "MAX_FILE_BYTES", 1 << 16)
+    monkeypatch.setattr(hcctrl.textfile, "MAX_FILE_BYTES", 1 << 16)
 
 
 @pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
