@@ -157,7 +157,7 @@ def lowering_config(config: Config) -> Config:
     duration = lowering_duration(config)
     if duration > MAX_RUN_S:  # named by the lowering's own keys, not the derived duration
         raise ConfigError("lowering.speed_m_s", low.speed_m_s,
-                          f"expected a lowering (payout + hold = {duration:.4g} s) of at most "
+                          f"expected a lowering (payout + hold = {duration:.7g} s) of at most "
                           f"{MAX_RUN_S:g} s: a faster lowering.speed_m_s, a shorter span "
                           f"(lowering.start_length_m to end_length_m) or a shorter "
                           f"lowering.hold_s")
